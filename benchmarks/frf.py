@@ -8,8 +8,8 @@ import time
 import numpy as np
 
 import bogietrack as bt
-from bogietrack.fem import FESystemFRF
-from bogietrack.modal import ModalModel
+from bogietrack.verification import FESystemFRF
+from bogietrack.analysis import ModalModel
 
 
 def main():

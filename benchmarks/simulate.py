@@ -24,7 +24,7 @@ def main():
     b, t = bt.presets.bogie("25ANa"), bt.presets.track("hard")
     system = bt.System(b, t, v0=75.6)
     t0 = time.perf_counter()
-    sim = system.simulation(f_max=2000.0)
+    sim = system.simulation(basis_f_max=2000.0)
     print(f"set-up (modal basis below 2000 Hz, {sim.N} coordinates): {time.perf_counter() - t0:.2f} s")
     rng = np.random.default_rng(0)
     y = np.concatenate([1e-5 * rng.standard_normal(sim.N), 1e-3 * rng.standard_normal(sim.N)])
@@ -52,7 +52,7 @@ def main():
                        ("without parametric track", {"parametric": False}),
                        ("linear contact, no parametric, no unbalance",
                         {"hertz": "linear", "creep": "linear", "parametric": False, "unbalance": False})):
-        s2 = system.simulation(f_max=2000.0, **opts)
+        s2 = system.simulation(basis_f_max=2000.0, **opts)
         print(f"  RHS {name}: {1e6 * _per_call(lambda: s2.rhs(0.0123, y), n):.1f} us")
     t0 = time.perf_counter()
     res = sim.run(0.1)

@@ -4,7 +4,8 @@ import time
 
 import numpy as np
 
-from bogietrack import presets, reference
+from bogietrack.track import reference
+from bogietrack import presets
 from bogietrack.track import TrackModel
 
 

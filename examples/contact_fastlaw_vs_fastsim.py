@@ -22,7 +22,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from bogietrack.contact import fast_creep_forces, fastsim, hertz, kalker_coefficients  # noqa: E402
+from bogietrack.contact import fast_creep_forces, fastsim, hertz, kalker_coefficients
 
 E, NU, G, Q = 2.1e11, 0.28, 8.1e10, 60e3
 PHI_CONE = 0.05 / 0.46

@@ -15,13 +15,13 @@ import sys
 import numpy as np
 
 import bogietrack as bt
-from bogietrack.frf import frf
+from bogietrack.analysis import frf
 
 
 def main(order=20, h0=0.05e-3, v0=55.6):
     bogie, track = bt.presets.bogie("25ANa"), bt.presets.track("hard")
     system = bt.System(bogie, track, v0=v0)
-    Om = system.omega
+    Om = system.Omega
     f_exc = order * Om / (2 * math.pi)
 
     def rough(t):
@@ -31,7 +31,7 @@ def main(order=20, h0=0.05e-3, v0=55.6):
     res = sim.run(0.3)
     m = res.t > 0.15
     q = res.Q[1, m]
-    lin = frf(sim.modal, freqs=[f_exc], wheel="ws1/wheel1").contact_force_per_roughness[0] * h0
+    lin = frf(sim.modal, freqs=[f_exc], wheel="ws1/right").contact_force_per_roughness[0] * h0
     print(f"{order}th-order polygon, h0 = {1e3 * h0:g} mm, v0 = {v0:g} m/s: excitation {f_exc:.1f} Hz")
     print(f"contact force ws1 right: mean {q.mean() / 1e3:.2f} kN, min {q.min() / 1e3:.2f} kN, "
           f"max {q.max() / 1e3:.2f} kN; amplitude {(q.max() - q.min()) / 2e3:.2f} kN "

@@ -14,13 +14,13 @@ import numpy as np
 import pytest
 
 from bogietrack import presets
-from bogietrack.bogie import (PAPER_CHARACTERS, PAPER_HARD_120_8, BogieModel, match_paper_modes,
-                              single_wheelset_modes)
+from bogietrack.bogie import PAPER_CHARACTERS, PAPER_HARD_120_8, BogieModel, match_paper_modes, single_wheelset_modes
 from bogietrack.cli import main
-from bogietrack.eigen import Assembly, find_roots
-from bogietrack.fem import WheelsetFE, fe_natural_frequencies
-from bogietrack.identify_bogie import PARAMETERS, _get, write_preset
-from bogietrack.modes import modal_matrices
+from bogietrack.numerics import Assembly, find_roots
+from bogietrack.verification import WheelsetFE, fe_natural_frequencies
+from bogietrack.bogie import PARAMETERS, write_preset
+from bogietrack.bogie._identify import _get
+from bogietrack.numerics import modal_matrices
 
 OMEGA = 120.8
 FLEX = ("bending", "wheelset_bounce", "wheelset_roll")
@@ -191,7 +191,7 @@ def test_orthogonality_omega0(bogie):
 
 
 def test_torsion_orthogonality(bogie):
-    from bogietrack.modes import modal_matrices as mm
+    from bogietrack.numerics import modal_matrices as mm
 
     bm = BogieModel(bogie, None)
     tw = bm.torsion(1300.0, bogie=False)
@@ -263,7 +263,7 @@ def test_cli_plot(tmp_path, capsys):
 def test_system_modes_result(tmp_path):
     import bogietrack as bt
 
-    res = bt.System(bt.presets.bogie("25ANa"), bt.presets.track("hard")).modes(f_max=30.0, Omega=OMEGA)
+    res = bt.System(bt.presets.bogie("25ANa"), bt.presets.track("hard"), Omega=OMEGA).modes(bending_f_max=30.0)
     d = res.to_dict()
     assert len(d["bending_hz"]) == 9
     res.save(tmp_path / "m.json")

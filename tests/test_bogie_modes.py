@@ -6,11 +6,10 @@ import math
 import numpy as np
 import pytest
 
-from bogietrack.bogie_modes import (TrackBlock, bogie_bending_assembly, bogie_bending_modes,
-                                    bogie_campbell, lateral_bogie_modes)
-from bogietrack.fem import WheelsetFE, fe_natural_frequencies
+from bogietrack.bogie import TrackBlock, bogie_bending_assembly, bogie_bending_modes, bogie_campbell, lateral_bogie_modes
+from bogietrack.verification import WheelsetFE, fe_natural_frequencies
 from bogietrack.params import Bogie, Frame, Suspension, WheelProfile
-from bogietrack.modes import modal_matrices
+from bogietrack.numerics import modal_matrices
 from bogietrack.wheelset import WheelsetModel
 
 from test_wheelset import BOXES, OMEGA_200, rel, typical_wheelset

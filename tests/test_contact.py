@@ -56,13 +56,9 @@ import pytest
 from scipy.integrate import quad
 from scipy.special import ellipe, ellipk
 
-from bogietrack.contact import (
-    WheelRailContact, contact_angle, creep_forces, fast_creep_forces, fastsim, flange_slope,
-    hertz, hertz_normal_force, kalker_coefficients, lateral_contact_stiffness,
-    linear_creep_forces, paper_constants, paper_contact_functions, saturation_coefficient,
-)
-from bogietrack.errors import ParameterError
-from bogietrack import kalker as kalker_module
+from bogietrack.contact import WheelRailContact, contact_angle, creep_forces, fast_creep_forces, fastsim, flange_slope, hertz, hertz_normal_force, kalker_coefficients, lateral_contact_stiffness, linear_creep_forces, paper_constants, paper_contact_functions, saturation_coefficient
+from bogietrack._validation import ParameterError
+from bogietrack.contact import _kalker as kalker_module
 
 E_STEEL, NU, G_STEEL = 2.1e11, 0.28, 8.1e10
 
@@ -842,5 +838,5 @@ def test_compiled_strip_kernel_equals_float_and_vectorised_paths(monkeypatch):
     with pytest.raises(ParameterError, match="xi"):
         c.creep_forces(np.full(4, 6e4), np.array([np.nan, 0, 0, 0.0]), np.zeros(4), np.zeros(4))
     monkeypatch.setenv("BOGIETRACK_NO_NUMBA", "1")
-    from bogietrack.accel import strip_kernel
+    from bogietrack.contact import strip_kernel
     assert strip_kernel() is None

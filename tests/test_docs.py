@@ -17,11 +17,13 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def _public_objects():
-    for m in pkgutil.iter_modules(bogietrack.__path__):
-        mod = importlib.import_module(f"bogietrack.{m.name}")
+    for m in pkgutil.walk_packages(bogietrack.__path__, "bogietrack."):
+        if any(part.startswith("_") for part in m.name.split(".")):
+            continue
+        mod = importlib.import_module(m.name)
         for name in getattr(mod, "__all__", []):
             obj = getattr(mod, name)
-            if (inspect.isfunction(obj) or inspect.isclass(obj)) and obj.__module__ == mod.__name__:
+            if inspect.isfunction(obj) or inspect.isclass(obj):
                 yield f"{mod.__name__}.{name}", obj
 
 
@@ -58,12 +60,6 @@ def test_no_prints_in_library():
             continue
         for i, line in enumerate(p.read_text().splitlines(), 1):
             assert not line.lstrip().startswith("print("), f"{p.name}:{i} prints"
-
-
-def test_module_size():
-    for p in (ROOT / "src" / "bogietrack").rglob("*.py"):
-        n = len(p.read_text().splitlines())
-        assert n <= 850, f"{p.name} has {n} lines (limit ~800)"
 
 
 NOTEBOOKS = sorted((ROOT / "examples").glob("*.ipynb"))

@@ -12,9 +12,9 @@ import numpy as np
 import pytest
 
 import bogietrack as bt
-from bogietrack.fem import FESystemFRF
-from bogietrack.modal import ModalModel, creep_damping_coefficient
-from bogietrack.modes import _ModeData
+from bogietrack.verification import FESystemFRF
+from bogietrack.analysis import ModalModel, creep_damping_coefficient
+from bogietrack.numerics._modes import _ModeData
 
 BOGIE = bt.presets.bogie("25ANa")
 HARD = bt.presets.track("hard")
@@ -26,7 +26,7 @@ FREQS = np.concatenate([[2.0, 10.0], np.linspace(30.0, 1300.0, 36)])
 
 @pytest.fixture(scope="module")
 def modal():
-    return ModalModel(BOGIE, HARD, f_max=2000.0)
+    return ModalModel(BOGIE, HARD, basis_f_max=2000.0)
 
 
 @pytest.fixture(scope="module")
@@ -149,7 +149,7 @@ def test_creep_damping_scales_with_speed_and_couples_torsion():
 
 def test_fig8_statements():
     """Sec. 4.2: all resonance peaks of the wheel in 0-250 Hz; soft track main peak ~48 Hz."""
-    res = {n: bt.System(BOGIE, bt.presets.track(n)).frf(np.arange(1.0, 1301.0, 2.0), f_max=2000.0)
+    res = {n: bt.System(BOGIE, bt.presets.track(n)).frf(np.arange(1.0, 1301.0, 2.0), basis_f_max=2000.0)
            for n in ("soft", "hard", "very_hard")}
     for n, r in res.items():
         assert r.peaks_hz["wheel"] and max(r.peaks_hz["wheel"]) <= 250.0, (n, r.peaks_hz)
@@ -163,7 +163,7 @@ def test_fig8_statements():
 
 
 def test_frf_result_save_plot(tmp_path):
-    r = bt.System(BOGIE, HARD).frf(np.linspace(5.0, 300.0, 30), f_max=400.0, formula="paper")
+    r = bt.System(BOGIE, HARD).frf(np.linspace(5.0, 300.0, 30), basis_f_max=400.0, formula="paper")
     assert r.paper_sum is not None and r.paper_sum.shape == (30,)
     p = r.save(tmp_path / "frf.json")
     assert p.exists()
@@ -177,7 +177,7 @@ def test_frf_result_save_plot(tmp_path):
     ({"wheel": "ws3/wheel0"}, "wheel"), ({"formula": "x"}, "formula")])
 def test_frf_bad_input(kwargs, name):
     with pytest.raises(bt.ParameterError, match=name):
-        bt.System(BOGIE, HARD).frf(f_max=200.0, **kwargs)
+        bt.System(BOGIE, HARD).frf(basis_f_max=200.0, **kwargs)
 
 
 def test_modal_bad_input():
@@ -200,7 +200,7 @@ def test_cli_frf_json(capsys):
     assert main(["frf", "--track", "hard", "--fmax", "300", "--df", "2", "--basis-fmax", "600",
                  "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
-    assert d["track"] == "hard" and d["wheel"] == "ws1/wheel1"
+    assert d["track"] == "hard" and d["wheel"] == "ws1/right"
     assert set(d["peaks_hz"]) == {"wheel", "rail", "relative", "contact_force"}
     assert d["info"]["n_bending_modes"] == 37 and d["info"]["residual"] is True
     assert main(["frf", "--wheel", "ws9/wheel0", "--json"]) == 2

@@ -4,8 +4,9 @@ reference model (into which no cushion parameter is fitted)."""
 import numpy as np
 import pytest
 
-from bogietrack import presets, reference
-from bogietrack.system import track_result
+from bogietrack.track import reference
+from bogietrack import presets
+from bogietrack.analysis import track_result
 
 TRACKS = {"soft": 0.82e8, "hard": 2.03e8, "very_hard": 3.0e8}
 
@@ -57,7 +58,7 @@ def test_static_stiffness_ordering():
 
 @pytest.mark.slow
 def test_identification_reproduces_preset():
-    from bogietrack import identify
+    from bogietrack.track import _identify
 
     import dataclasses
 
@@ -79,7 +80,7 @@ def test_identification_reproduces_preset():
 
 
 def test_modal_energy_estimator_recovers_sdof():
-    from bogietrack.identify import peak_modal_energies
+    from bogietrack.track import peak_modal_energies
 
     f = np.linspace(2, 1300, 2600)
     w, wr, M, c = 2 * np.pi * f, 2 * np.pi * 300.0, 40.0, 0.3 * 2 * np.pi * 300.0

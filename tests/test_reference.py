@@ -8,9 +8,10 @@ import numpy as np
 import pytest
 import scipy.linalg as sla
 
-from bogietrack.errors import ParameterError
+from bogietrack._validation import ParameterError
 from bogietrack.params import RailSection, Support
-from bogietrack import reference as R
+from bogietrack.track import reference as R
+from bogietrack.numerics import find_peaks_resonances, peak_prominence
 
 LS = 0.6
 UIC60 = RailSection(E=2.1e11, G=8.1e10, nu=0.3, mass_per_length=60.2, area=76.7e-4,
@@ -279,7 +280,7 @@ def test_find_peaks_on_single_dof_oscillator():
         return 1.0 / (k - m * w ** 2 + 1j * c * w)
 
     f = np.geomspace(10.0, 2000.0, 500)
-    fp, pr = R.find_peaks_resonances(f, h(f), n=3)
+    fp, pr = find_peaks_resonances(f, h(f), n=3)
     assert len(fp) == 1
     f_true = fn * math.sqrt(1 - 2 * zeta ** 2)
     assert fp[0] == pytest.approx(f_true, rel=1e-3)
@@ -287,9 +288,9 @@ def test_find_peaks_on_single_dof_oscillator():
     assert pr[0] == pytest.approx(p_true, rel=5e-3)
     # two oscillators in series: two peaks, n limits to the most prominent
     g = h(f) + 0.2 * h(f / 3.0)
-    fp2, pr2 = R.find_peaks_resonances(f, g, n=None)
+    fp2, pr2 = find_peaks_resonances(f, g, n=None)
     assert len(fp2) == 2 and fp2[0] < fp2[1]
-    assert len(R.find_peaks_resonances(f, g, n=1)[0]) == 1
+    assert len(find_peaks_resonances(f, g, n=1)[0]) == 1
 
 
 @pytest.mark.parametrize("name", list(TRACKS))
@@ -334,10 +335,10 @@ def test_test_tracks(supports):
 def test_peak_prominence_and_zero_frequency():
     f = np.linspace(0.0, 1000.0, 201)
     a = 1.0 / (1.0 + 1j * f / 100.0)           # no peak, log-log slope -> -1
-    fp, pr = R.find_peaks_resonances(f, a)
+    fp, pr = find_peaks_resonances(f, a)
     assert len(fp) == 0 and len(pr) == 0
-    assert R.peak_prominence(f, a, 500.0) == pytest.approx(1.0, abs=0.01)
-    v = R.peak_prominence(f, a, [300.0, 600.0])
+    assert peak_prominence(f, a, 500.0) == pytest.approx(1.0, abs=0.01)
+    v = peak_prominence(f, a, [300.0, 600.0])
     assert v.shape == (2,) and np.all(np.abs(v - 1.0) < 0.02)
 
 
@@ -368,10 +369,10 @@ def test_bad_arguments():
     with pytest.raises(ParameterError):
         R.winkler_receptance(6e6, 60.0, 0.0, [1.0])
     with pytest.raises(ParameterError):
-        R.find_peaks_resonances([1.0, 3.0, 2.0], [1.0, 2.0, 1.0])
+        find_peaks_resonances([1.0, 3.0, 2.0], [1.0, 2.0, 1.0])
     with pytest.raises(ParameterError):
-        R.find_peaks_resonances([1.0, 2.0, 3.0], [1.0, 2.0])
+        find_peaks_resonances([1.0, 2.0, 3.0], [1.0, 2.0])
     with pytest.raises(ParameterError):
-        R.peak_prominence([1.0, 2.0, 3.0], [1.0, 2.0, 1.0], -1.0)
+        peak_prominence([1.0, 2.0, 3.0], [1.0, 2.0, 1.0], -1.0)
     with pytest.raises(ParameterError):
         R.resonances(UIC60, HARD, LS, direction="roll")

@@ -14,9 +14,9 @@ import pytest
 
 import bogietrack as bt
 from bogietrack.bogie import BogieModel
-from bogietrack.bogie_modes import TrackBlock
-from bogietrack.modal import ModalModel
-from bogietrack.simulate import Simulation
+from bogietrack.bogie import TrackBlock
+from bogietrack.analysis import ModalModel
+from bogietrack.analysis import Simulation
 from bogietrack.track import DOF_NAMES
 
 BOGIE = bt.presets.bogie("25ANa")
@@ -116,7 +116,7 @@ def test_parametric_static_response_matches_exact_assembly():
     bm = BogieModel(BOGIE, HARD)
     block = TrackBlock(K1[np.ix_(iv, iv)], np.zeros((12, 12)),
                        [names.index(n) for n in ("z3L_1", "z3R_1", "z3L_2", "z3R_2")], names)
-    from bogietrack.bogie_modes import bogie_bending_assembly
+    from bogietrack.bogie import bogie_bending_assembly
     asm = bogie_bending_assembly(bm.wheelset, BOGIE, track=block, hertz=bm.hertz)
     rhs = np.zeros(asm.ndof)
     gl = [asm.dof_index(f"track/{n}") for n in names]
@@ -131,7 +131,7 @@ def test_parametric_static_response_matches_exact_assembly():
 
 def test_straight_track_left_right_symmetry_and_periodicity():
     """Parametric + unbalance excitation, symmetric about the track axis: left = right."""
-    sim = bt.System(BOGIE, HARD, v0=75.6).simulation(f_max=600.0)
+    sim = bt.System(BOGIE, HARD, v0=75.6).simulation(basis_f_max=600.0)
     res = sim.run(0.06, n_out=601)
     assert res.success
     assert np.allclose(res.Q[0], res.Q[1], rtol=1e-8, atol=1e-6)
@@ -196,7 +196,7 @@ def test_run_bad_input(modal):
 
 
 def test_result_save_plot_summary(tmp_path):
-    res = bt.System(BOGIE, HARD).simulate(0.02, f_max=400.0)
+    res = bt.System(BOGIE, HARD).simulate(0.02, basis_f_max=400.0)
     d = res.to_dict()
     assert d["success"] and set(d["summary"]) >= {"Q", "torque", "slip"}
     res.save(tmp_path / "s.json")
@@ -302,7 +302,7 @@ def test_curve_steady_state_linear_creep_is_an_equilibrium(modal):
 def test_roughness_response_matches_frf_contact_force_per_roughness(modal):
     """A harmonic roughness under one wheel (linear contact): the contact-force amplitude in the
     time domain equals |Q/r| of the FRF (bogietrack.frf, same modal basis, no residual) x h0."""
-    from bogietrack.frf import frf
+    from bogietrack.analysis import frf
 
     f0, h0 = 140.0, 20e-6
     w = 2 * math.pi * f0
@@ -315,5 +315,5 @@ def test_roughness_response_matches_frf_contact_force_per_roughness(modal):
     A = np.column_stack([np.cos(w * res.t), np.sin(w * res.t), np.ones_like(res.t)])
     c = np.linalg.lstsq(A, res.Q[1], rcond=None)[0]
     amp = math.hypot(c[0], c[1])
-    ref = frf(modal, freqs=[f0], wheel="ws1/wheel1", residual=False).contact_force_per_roughness[0]
+    ref = frf(modal, freqs=[f0], wheel="ws1/right", residual=False).contact_force_per_roughness[0]
     assert amp == pytest.approx(ref * h0, rel=1e-5)

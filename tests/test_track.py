@@ -8,8 +8,7 @@ import pytest
 
 from bogietrack import ParameterError, presets
 from bogietrack.params import LateralCushion, VerticalCushion
-from bogietrack.track import (DOF_NAMES, TrackModel, lateral_cushion_matrices, passing_weight,
-                              sleeper_phase_shift, vertical_cushion_matrices)
+from bogietrack.track import DOF_NAMES, TrackModel, lateral_cushion_matrices, passing_weight, sleeper_phase_shift, vertical_cushion_matrices
 
 V = VerticalCushion(m1=300.0, m2=40.0, m3=20.0, k1=3e8, k2=4e8, k3=8e8, d1=6e4, d2=3e4, d3=1e3)
 L = LateralCushion(m1=200.0, m2=30.0, m3=15.0, m4=0.05, k1=1e8, k2=1e8, k3=3e8, k4=5e5,

@@ -10,13 +10,12 @@ import numpy as np
 import pytest
 import scipy.optimize
 
-from bogietrack.eigen import (Assembly, DiscreteAttachment, bending_member_clamped_count,
-                              bending_member_stiffness, bending_shape_matrix, negative_count,
-                              torsion_member_stiffness, torsion_shape_matrix)
-from bogietrack.errors import ParameterError
-from bogietrack.fem import WheelsetFE, fe_natural_frequencies
+from bogietrack.numerics import Assembly, DiscreteAttachment, negative_count
+from bogietrack.wheelset import bending_member_clamped_count, bending_member_stiffness, bending_shape_matrix, torsion_member_stiffness, torsion_shape_matrix
+from bogietrack._validation import ParameterError
+from bogietrack.verification import WheelsetFE, fe_natural_frequencies
 from bogietrack.params import AxleBox, Material, Ring, Segment, Wheelset
-from bogietrack.modes import gyroscopic_orthogonality, modal_matrices
+from bogietrack.numerics import gyroscopic_orthogonality, modal_matrices
 from bogietrack.wheelset import WheelsetModel, campbell, ground_springs, natural_modes
 
 STEEL = Material(2.1e11, 8.1e10, 7850.0, 0.28)
@@ -87,7 +86,7 @@ def test_member_consistent_with_exact_shapes():
 
 def test_member_equals_condensed_fine_fe():
     """Dynamic condensation of a fine Hermite FE mesh converges to the exact member."""
-    from bogietrack.fem import _beam_KM
+    from bogietrack.verification._fem import _beam_KM
     n = 200
     h = L0 / n
     k, m = _beam_KM(EI0, RA0, h)

@@ -11,9 +11,10 @@ Examples
 """
 
 from . import presets
-from .errors import ParameterError
-from .system import System
+from ._validation import ParameterError
+from ._system import System
+from .results._io import load
 
 __version__ = "0.1.0"
 
-__all__ = ["ParameterError", "System", "presets", "__version__"]
+__all__ = ["ParameterError", "System", "load", "presets", "__version__"]

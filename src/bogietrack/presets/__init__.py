@@ -24,12 +24,12 @@ import tomllib
 from importlib import resources
 from pathlib import Path
 
-from ..errors import ParameterError
-from ..params import Bogie, Track
+from .._validation import ParameterError as _ParameterError
+from ..params import Bogie as _Bogie, Track as _Track
 
 __all__ = ["bogie", "track", "names", "load", "text", "sources", "dumps"]
 
-_KINDS = {"bogie": Bogie, "track": Track}
+_KINDS = {"bogie": _Bogie, "track": _Track}
 _TOP_EXTRA = {"kind", "description"}
 
 
@@ -58,7 +58,7 @@ def names(kind: str | None = None) -> dict:
 def _builtin_path(kind: str, name: str):
     avail = names(kind)
     if name not in avail:
-        raise ParameterError(f"{kind} preset", name,
+        raise _ParameterError(f"{kind} preset", name,
                              f"unknown; built-in {kind} presets are {', '.join(avail)}")
     return resources.files(__package__) / f"{kind}-{name}.toml"
 
@@ -80,7 +80,7 @@ def text(kind: str, name_or_path) -> str:
         try:
             return p.read_text()
         except OSError as exc:
-            raise ParameterError(f"{kind} file", str(p), f"cannot be read ({exc.strerror})") from None
+            raise _ParameterError(f"{kind} file", str(p), f"cannot be read ({exc.strerror})") from None
     return _builtin_path(kind, str(name_or_path)).read_text()
 
 
@@ -99,15 +99,15 @@ def load(kind: str, name_or_path):
     Bogie or Track
     """
     if kind not in _KINDS:
-        raise ParameterError("kind", kind, "must be 'bogie' or 'track'")
+        raise _ParameterError("kind", kind, "must be 'bogie' or 'track'")
     src = text(kind, name_or_path)
     try:
         data = tomllib.loads(src)
     except tomllib.TOMLDecodeError as exc:
-        raise ParameterError(f"{kind} file {name_or_path}", "TOML", f"is not valid TOML: {exc}") from None
+        raise _ParameterError(f"{kind} file {name_or_path}", "TOML", f"is not valid TOML: {exc}") from None
     file_kind = data.get("kind", kind)
     if file_kind != kind:
-        raise ParameterError("kind", file_kind, f"this file describes a {file_kind}, expected a {kind}")
+        raise _ParameterError("kind", file_kind, f"this file describes a {file_kind}, expected a {kind}")
     body = {k: v for k, v in data.items() if k not in _TOP_EXTRA}
     obj = _build(_KINDS[kind], body, kind)
     _check_consistency(obj)
@@ -183,77 +183,77 @@ def _number(path, raw, meta):
     if isinstance(raw, dict):
         extra = set(raw) - {"value", "unit", "source"}
         if extra:
-            raise ParameterError(f"{path}.{sorted(extra)[0]}", raw[sorted(extra)[0]],
+            raise _ParameterError(f"{path}.{sorted(extra)[0]}", raw[sorted(extra)[0]],
                                  "unknown key; a quantity has keys value, unit, source")
         if "value" not in raw:
-            raise ParameterError(f"{path}.value", None, "missing key")
+            raise _ParameterError(f"{path}.value", None, "missing key")
         if "unit" in raw and str(raw["unit"]) != unit:
-            raise ParameterError(f"{path}.unit", raw["unit"], f"must be {unit!r}")
+            raise _ParameterError(f"{path}.unit", raw["unit"], f"must be {unit!r}")
         raw = raw["value"]
     if isinstance(raw, bool) or not isinstance(raw, (int, float)):
-        raise ParameterError(path, raw, f"must be a number in {unit}")
+        raise _ParameterError(path, raw, f"must be a number in {unit}")
     val = float(raw)
     low, low_open, allow_inf = meta["low"], meta["low_open"], meta["inf"]
     rng = f"{'(' if low_open else '['}{low:g}, {'inf]' if allow_inf else 'inf)'} {unit}"
     if math.isnan(val) or (math.isinf(val) and not (allow_inf and val > 0)):
-        raise ParameterError(path, val, f"must be finite, allowed {rng}")
+        raise _ParameterError(path, val, f"must be finite, allowed {rng}")
     if (val <= low) if low_open else (val < low):
         what = "positive" if low_open else "non-negative"
-        raise ParameterError(path, val, f"must be {what}, allowed {rng}")
+        raise _ParameterError(path, val, f"must be {what}, allowed {rng}")
     return val
 
 
 def _build(cls, data, path):
     if not isinstance(data, dict):
-        raise ParameterError(path, data, f"must be a table ({cls.__name__})")
+        raise _ParameterError(path, data, f"must be a table ({cls.__name__})")
     fields = {f.name: f for f in dataclasses.fields(cls)}
     for key in data:
         if key not in fields:
-            raise ParameterError(f"{path}.{key}", data[key],
+            raise _ParameterError(f"{path}.{key}", data[key],
                                  f"unknown key; allowed keys: {', '.join(fields)}")
     kwargs = {}
     for name, f in fields.items():
         p = f"{path}.{name}"
         if name not in data:
-            raise ParameterError(p, None, "missing key")
+            raise _ParameterError(p, None, "missing key")
         raw = data[name]
         meta = f.metadata
         if "unit" in meta:
             kwargs[name] = _number(p, raw, meta)
         elif "item" in meta and f.type in ("tuple", tuple):
             if not isinstance(raw, list) or not raw:
-                raise ParameterError(p, raw, f"must be a non-empty array of {meta['item'].__name__} tables")
+                raise _ParameterError(p, raw, f"must be a non-empty array of {meta['item'].__name__} tables")
             kwargs[name] = tuple(_build(meta["item"], r, f"{p}[{i}]") for i, r in enumerate(raw))
         elif "item" in meta:
             kwargs[name] = _build(meta["item"], raw, p)
         else:
             if not isinstance(raw, str):
-                raise ParameterError(p, raw, "must be a string")
+                raise _ParameterError(p, raw, "must be a string")
             if "choices" in meta and raw not in meta["choices"]:
-                raise ParameterError(p, raw, f"must be one of {', '.join(meta['choices'])}")
+                raise _ParameterError(p, raw, f"must be one of {', '.join(meta['choices'])}")
             kwargs[name] = raw
     return cls(**kwargs)
 
 
 def _check_consistency(obj):
-    if isinstance(obj, Bogie):
+    if isinstance(obj, _Bogie):
         ws = obj.wheelset
         total = sum(s.length for s in ws.segments)
         if not math.isclose(total, ws.axle_length, rel_tol=1e-9, abs_tol=1e-12):
-            raise ParameterError("bogie.wheelset.segments", f"sum of lengths {total:.6g} m",
+            raise _ParameterError("bogie.wheelset.segments", f"sum of lengths {total:.6g} m",
                                  f"must add up to bogie.wheelset.axle_length = {ws.axle_length:.6g} m")
         for i, r in enumerate(ws.rings):
             if not 0.0 < r.position < ws.axle_length:
-                raise ParameterError(f"bogie.wheelset.rings[{i}].position", r.position,
+                raise _ParameterError(f"bogie.wheelset.rings[{i}].position", r.position,
                                      f"ring outside the axle, allowed (0, {ws.axle_length:g}) m")
         if ws.material.nu >= 0.5:
-            raise ParameterError("bogie.wheelset.material.nu", ws.material.nu, "allowed [0, 0.5)")
+            raise _ParameterError("bogie.wheelset.material.nu", ws.material.nu, "allowed [0, 0.5)")
         if sum(r.kind == "wheel" for r in ws.rings) != 2:
-            raise ParameterError("bogie.wheelset.rings", [r.kind for r in ws.rings],
+            raise _ParameterError("bogie.wheelset.rings", [r.kind for r in ws.rings],
                                  "a wheelset needs exactly two rings of kind 'wheel'")
-    if isinstance(obj, Track):
+    if isinstance(obj, _Track):
         if obj.rail.nu >= 0.5:
-            raise ParameterError("track.rail.nu", obj.rail.nu, "allowed [0, 0.5)")
+            raise _ParameterError("track.rail.nu", obj.rail.nu, "allowed [0, 0.5)")
 
 
 # ----------------------------------------------------------------------------- write
@@ -274,7 +274,7 @@ def dumps(obj, srcs=None, header="") -> str:
     header : str
         Comment lines placed at the top.
     """
-    kind = "bogie" if isinstance(obj, Bogie) else "track"
+    kind = "bogie" if isinstance(obj, _Bogie) else "track"
     srcs = srcs or {}
     lines = [f"# {ln}" if ln else "#" for ln in header.splitlines()]
     lines += [f'kind = "{kind}"']

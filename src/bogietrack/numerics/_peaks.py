@@ -4,37 +4,18 @@ Local maxima of ``|alpha(f)|`` refined by a parabola in log-log, and the
 prominence measure ``P`` that tells a marked resonance (``P > 1``) from a
 shoulder or a dip.  Used for the reference track (:func:`bogietrack.reference.resonances`),
 the dynamic cushion and the comparison of the two (``bogietrack.system``).
-The names are re-exported by :mod:`bogietrack.reference`.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from .errors import ParameterError, check_number
+from .._validation import ParameterError, check_freqs, check_int, check_number
 
 __all__ = ["find_peaks_resonances", "peak_prominence", "PROMINENCE_RATIO"]
 
 #: Frequency ratio of the prominence measure of :func:`find_peaks_resonances`.
 PROMINENCE_RATIO = 1.2
-
-
-# --------------------------------------------------------------------------- validation
-def _check_int(name, value, low, even=False):
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
-        raise ParameterError(name, value, f"must be an integer >= {low}")
-    if value < low or (even and value % 2):
-        raise ParameterError(name, value, f"must be an {'even ' if even else ''}integer >= {low}")
-    return int(value)
-
-
-def _check_freqs(freqs, name="freqs", positive=False):
-    if isinstance(freqs, (str, bytes)):
-        raise ParameterError(name, freqs, "must be a real array of frequencies in Hz")
-    arr = np.atleast_1d(check_number(name, freqs, low=0.0, low_open=positive))
-    if arr.ndim != 1 or arr.size == 0:
-        raise ParameterError(name, freqs, "must be a non-empty 1-D array of frequencies in Hz")
-    return arr.astype(float)
 
 
 # --------------------------------------------------------------------------- peaks
@@ -44,7 +25,7 @@ def _loglog_interp(f, a, x):
 
 
 def _peak_input(freqs, alpha):
-    f = _check_freqs(freqs)
+    f = check_freqs(freqs)
     try:
         a = np.abs(np.asarray(alpha, dtype=complex)).ravel()
     except (TypeError, ValueError):
@@ -118,7 +99,7 @@ def find_peaks_resonances(freqs, alpha, n=3):
     """
     f, a = _peak_input(freqs, alpha)
     if n is not None:
-        n = _check_int("n", n, 1)
+        n = check_int("n", n, 1)
     i = np.nonzero((a[1:-1] > a[:-2]) & (a[1:-1] >= a[2:]))[0] + 1
     x, y = np.log(f), np.log(a)
     x0, x1, x2, y0, y1, y2 = x[i - 1], x[i], x[i + 1], y[i - 1], y[i], y[i + 1]

@@ -42,16 +42,16 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.linalg
 
-from .bogie_modes import TrackBlock, bogie_bending_assembly, lateral_bogie_modes
-from .contact import hertz
-from .eigen import Assembly, WWCount, find_roots
-from .errors import ParameterError, check_number
-from .mode_characters import (PAPER_CHARACTERS, PAPER_HARD_120_8, _phase_align,  # noqa: F401
-                              characterise, describe, match_paper_modes)
-from .modes import Mode, _gyro, _ModeData, _whirl, finish_vector, mass_gram_schmidt
-from .params import Bogie, Track
-from .track import DOF_NAMES, TrackModel
-from .wheelset import WheelsetModel
+from ._assembly import TrackBlock, bogie_bending_assembly, lateral_bogie_modes
+from ..contact import hertz
+from ..numerics import Assembly, WWCount, find_roots
+from .._validation import ParameterError, check_number
+from ._characters import PAPER_CHARACTERS, PAPER_HARD_120_8, _phase_align, characterise, describe, match_paper_modes
+from ..numerics import Mode, finish_vector, mass_gram_schmidt
+from ..numerics._modes import _gyro, _ModeData, _whirl
+from ..params import Bogie, Track
+from ..track import DOF_NAMES, TrackModel
+from ..wheelset import WheelsetModel
 
 __all__ = ["BogieModel", "NaturalMode", "SymmetryBlock", "vertical_track_block",
            "hertz_stiffness", "single_wheelset_modes"]
@@ -497,7 +497,7 @@ class BogieModel:
             Single-wheelset modes with ``symmetry`` symmetric/antisymmetric
             about the axle centre; vectors normalised to ``gamma_T^2 = 1`` kg m^2.
         """
-        from .modes import compute_modes
+        from ..numerics import compute_modes
 
         f_max = check_number("f_max", f_max, low=0.0, low_open=True, high=2e4)
         asm = Assembly({"ws": self.wheelset.torsion()})
@@ -651,7 +651,7 @@ def single_wheelset_modes(bogie, f_max=250.0, *, Omega=0.0, free=True, springs=N
         ``bending_hz``, ``torsion_hz``, ``rigid_body_modes`` (bending, at 0 Hz,
         not listed), ``modes`` (``f_hz, kind, description``), ``support``.
     """
-    from .wheelset import ground_springs, natural_modes
+    from ..wheelset import ground_springs, natural_modes
 
     model = WheelsetModel(bogie.wheelset)
     att = []

@@ -1,10 +1,13 @@
-"""Exceptions raised by bogietrack."""
+"""Validation of every input: :class:`ParameterError` and the checks that raise it.
+
+One module for all argument checks, so that every message names the parameter,
+its value and the allowed range the same way."""
 
 from __future__ import annotations
 
 import math
 
-__all__ = ["ParameterError", "check_number"]
+__all__ = ["ParameterError", "check_number", "check_int", "check_bool", "check_choice", "check_freqs"]
 
 
 class ParameterError(ValueError):
@@ -81,3 +84,88 @@ def check_number(name, value, *, low=None, high=None, low_open=False, high_open=
             shown = float(arr)
         raise ParameterError(name, shown if not (isinstance(shown, float) and math.isnan(shown)) else float("nan"), rng + ("" if not allow_inf else ", +inf allowed") + ", finite" * (not allow_inf))
     return float(arr) if arr.ndim == 0 else arr
+
+
+def check_int(name, value, low, even=False, high=None):
+    """Check an integer (not a bool) ``>= low`` (and ``<= high``), optionally even.
+
+    Parameters
+    ----------
+    name : str
+    value : object
+    low : int
+    even : bool
+    high : int, optional
+
+    Returns
+    -------
+    int
+    """
+    import numpy as np
+
+    rng = f"[{low}, {'inf' if high is None else high}]"
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+        raise ParameterError(name, value, f"must be an {'even ' if even else ''}integer in {rng}")
+    if value < low or (high is not None and value > high) or (even and value % 2):
+        raise ParameterError(name, value, f"must be an {'even ' if even else ''}integer in {rng}")
+    return int(value)
+
+
+def check_bool(name, value):
+    """Check a boolean (``True``/``False``, not a number or a string).
+
+    Parameters
+    ----------
+    name : str
+    value : object
+
+    Returns
+    -------
+    bool
+    """
+    import numpy as np
+
+    if not isinstance(value, (bool, np.bool_)):
+        raise ParameterError(name, value, "must be True or False")
+    return bool(value)
+
+
+def check_choice(name, value, choices):
+    """Check that ``value`` is one of the strings ``choices``.
+
+    Parameters
+    ----------
+    name : str
+    value : object
+    choices : sequence of str
+
+    Returns
+    -------
+    str
+    """
+    if not isinstance(value, str) or value not in choices:
+        raise ParameterError(name, value, "must be one of " + ", ".join(repr(c) for c in choices))
+    return value
+
+
+def check_freqs(freqs, name="freqs", positive=False):
+    """Check a non-empty 1-D array of finite frequencies (Hz), ``>= 0`` (``> 0`` if ``positive``).
+
+    Parameters
+    ----------
+    freqs : array_like
+    name : str
+    positive : bool
+
+    Returns
+    -------
+    numpy.ndarray
+    """
+    import numpy as np
+
+    if isinstance(freqs, (str, bytes)):
+        raise ParameterError(name, freqs, "must be a real array of frequencies in Hz")
+    arr = np.atleast_1d(check_number(name, freqs, low=0.0, low_open=positive))
+    if arr.ndim != 1 or arr.size == 0:
+        raise ParameterError(name, freqs, "must be a non-empty 1-D array of frequencies in Hz")
+    return arr.astype(float)

@@ -32,14 +32,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .eigen import (Assembly, DiscreteAttachment, bending_member_clamped_count,
-                    bending_member_pole_factor,
-                    bending_member_stiffness, bending_shape_matrix, find_roots,
-                    torsion_member_clamped_count, torsion_member_stiffness,
-                    torsion_shape_matrix)
-from .errors import ParameterError, check_number
-from .modes import compute_modes
-from .params import Wheelset
+from ..numerics import Assembly, DiscreteAttachment, find_roots
+from ._members import bending_member_clamped_count, bending_member_pole_factor, bending_member_stiffness, bending_shape_matrix, torsion_member_clamped_count, torsion_member_stiffness, torsion_shape_matrix
+from .._validation import ParameterError, check_number
+from ..numerics import compute_modes
+from ..params import Wheelset
 
 __all__ = ["WheelsetModel", "ground_springs",
            "natural_modes", "campbell"]

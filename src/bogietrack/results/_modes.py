@@ -14,17 +14,16 @@ from pathlib import Path
 
 import numpy as np
 
-from .bogie import BogieModel
-from .mode_characters import PAPER_HARD_120_8, match_paper_modes
-from .errors import ParameterError, check_number
-from .results import _figure, _jsonable, _save
+from ..bogie import PAPER_HARD_120_8, match_paper_modes
+from .._validation import ParameterError, check_number
+from ._io import Result, check_figure_path, save_figure
 
-__all__ = ["ModesResult", "modes_result", "plot_bending_modes", "plot_torsion_modes",
+__all__ = ["ModesResult", "plot_bending_modes", "plot_torsion_modes",
            "plot_campbell"]
 
 
 @dataclass
-class ModesResult:
+class ModesResult(Result):
     """Natural frequencies, characters and mode shapes of the bogie-track system (Sec. 4.1).
 
     Attributes
@@ -48,6 +47,8 @@ class ModesResult:
         ``y`` and ``Theta`` (one row per single-wheelset torsion mode).
     campbell : dict or None
         :meth:`bogietrack.bogie.BogieModel.campbell`.
+    meta : dict
+        Version, parameters and settings.
     """
 
     bogie: str
@@ -64,6 +65,10 @@ class ModesResult:
     campbell: dict | None = None
     torsion_f_max: float = 1300.0
     dof_names: list = field(default_factory=list, repr=False)
+    meta: dict = field(default_factory=dict)
+
+    kind = "modes"
+    FIGURES = ("bending", "torsion", "campbell")
 
     def paper_match(self):
         """Paper modes 1-12 matched by character: ``[{"mode", "paper_hz", "f_hz", "residual_percent", "description"}]``."""
@@ -74,13 +79,12 @@ class ModesResult:
                         "description": None if m is None else m.description})
         return out
 
-    def to_dict(self):
-        """JSON-ready summary: ascending frequency lists and per-mode descriptions."""
+    def _summary(self):
         modes = ([m.to_dict() for m in self.bending] + [m.to_dict() for m in self.torsion_bogie]
                  + [m.to_dict() for m in self.lateral_track] + [m.to_dict() for m in self.lateral_bogie])
         d = {
-            "bogie": self.bogie, "track": self.track, "omega_rad_s": self.Omega,
-            "f_max_hz": self.f_max, "torsion_f_max_hz": self.torsion_f_max,
+            "bogie": self.bogie, "track": self.track, "Omega_rad_per_s": self.Omega,
+            "bending_f_max_hz": self.f_max, "torsion_f_max_hz": self.torsion_f_max,
             "bending_hz": [m.f_hz for m in self.bending],
             "torsion_hz": [m.f_hz for m in self.torsion_bogie],
             "torsion_wheelset_hz": [m.f_hz for m in self.torsion_wheelset],
@@ -91,17 +95,9 @@ class ModesResult:
         }
         if self.campbell is not None:
             d["campbell"] = self.campbell
-        return _jsonable(d)
+        return d
 
-    def save(self, path):
-        """Write ``.json`` (summary) or ``.npz`` (summary, ``U1, W1, U2, W2`` on ``y``,
-        ``Theta`` on ``y_torsion``, and the full bending eigenvectors ``bending_vectors``
-        (columns, gamma^2 = 1) with their ``dof_names`` -- every discrete coordinate).
-
-        Parameters
-        ----------
-        path : str or path-like
-        """
+    def _arrays(self):
         arrays = {}
         if self.shapes:
             arrays["y"] = self.shapes[0]["y"]
@@ -114,94 +110,83 @@ class ModesResult:
         if self.torsion_shapes:
             arrays["y_torsion"] = self.torsion_shapes["y"]
             arrays["Theta"] = self.torsion_shapes["Theta"]
-        return _save(path, self.to_dict(), arrays)
+        return arrays
 
-    def plot(self, path=None):
-        """Write the Fig. 6-, Fig. 7-style figures and the Campbell diagram.
+    def plot(self, target=None, figure="bending", **options):
+        """Draw the Fig. 6-style bending, Fig. 7-style torsion or Campbell figure.
 
         Parameters
         ----------
-        path : str or path-like, optional
-            A directory (created if needed; files ``fig06_bending_modes.png``,
-            ``fig07_torsion_modes.png``, ``campbell.png``) or a file name for the
-            bending figure (the others get ``_torsion``/``_campbell`` suffixes).
-            ``None``: return the figures.
+        target : None, matplotlib Axes, str or path-like
+            As for every result (see :class:`bogietrack.results.Result`); a
+            directory (an existing one or a name without suffix, created) writes
+            every figure there: ``fig06_bending_modes.png``,
+            ``fig07_torsion_modes.png`` and, with a Campbell diagram,
+            ``campbell.png``.
+        figure : str
+            ``"bending"``, ``"torsion"`` or ``"campbell"`` (ignored for a directory).
+        **options
+            ``modes``, ``ncols`` for the bending figure.
 
         Returns
         -------
-        list of matplotlib.figure.Figure or list of Path
+        matplotlib.figure.Figure, or a list of them for a directory
         """
-        figs = [plot_bending_modes(self), plot_torsion_modes(self)]
-        names = ["fig06_bending_modes.png", "fig07_torsion_modes.png"]
-        if self.campbell is not None:
-            figs.append(plot_campbell(self.campbell))
-            names.append("campbell.png")
-        if path is None:
-            return figs
-        p = Path(path)
-        if p.suffix:
-            files = [p] + [p.with_name(f"{p.stem}_{s}{p.suffix}") for s in ("torsion", "campbell")]
+        import os
+
+        if isinstance(target, (str, os.PathLike)) and (Path(target).is_dir() or not Path(target).suffix):
+            d = Path(target)
+            if not d.parent.is_dir():
+                raise ParameterError("plot path", str(target), f"directory {str(d.parent)!r} does not exist")
+            names = {"bending": "fig06_bending_modes.png", "torsion": "fig07_torsion_modes.png",
+                     "campbell": "campbell.png"}
+            todo = [k for k in self.FIGURES if k != "campbell" or self.campbell is not None]
+            d.mkdir(exist_ok=True)
+            return [self.plot(d / names[k], figure=k) for k in todo]
+        if figure not in self.FIGURES:
+            raise ParameterError("figure", figure, "'bending', 'torsion' or 'campbell'")
+        if figure == "campbell" and self.campbell is None:
+            raise ParameterError("figure", figure, "this result has no Campbell diagram (modes(campbell=...))")
+        if self.summary_only:
+            raise ParameterError("result", "read from .json", "holds no arrays to plot; load the .npz file")
+        if isinstance(target, (str, os.PathLike)):
+            check_figure_path(target)
+        draw = {"bending": plot_bending_modes, "torsion": plot_torsion_modes,
+                "campbell": lambda r, fig=None, ax=None: plot_campbell(r.campbell, fig=fig, ax=ax)}[figure]
+        if target is None:
+            import matplotlib.pyplot as plt
+
+            fig = plt.figure()
+            draw(self, fig=fig, **options)
+        elif isinstance(target, (str, os.PathLike)):
+            from matplotlib.figure import Figure
+
+            fig = Figure()
+            draw(self, fig=fig, **options)
+            save_figure(fig, target)
+        elif figure == "campbell" and hasattr(target, "plot"):
+            fig = target.figure
+            draw(self, fig=fig, ax=target)
         else:
-            p.mkdir(parents=True, exist_ok=True)
-            files = [p / n for n in names]
-        out = []
-        for fig, f in zip(figs, files):
-            fig.savefig(f, dpi=110)
-            out.append(f)
-        plt = _figure()
-        for fig in figs:
-            plt.close(fig)
-        return out
-
-
-def modes_result(bogie, track, *, Omega=120.8, f_max=250.0, torsion_f_max=1300.0,
-                 campbell=None, f_max_campbell=None, bogie_name=None, track_name=None):
-    """Run every natural-vibration analysis of Sec. 3.1 and collect a :class:`ModesResult`.
-
-    Parameters
-    ----------
-    bogie : Bogie
-    track : Track or None
-    Omega : float
-        Spin (rad/s).
-    f_max : float
-        Bending range (Hz).
-    torsion_f_max : float
-        Torsion range (Hz).
-    campbell : sequence of float, optional
-        Spin values (rad/s) for a Campbell diagram (e.g. ``numpy.linspace(0, 250, 26)``).
-    f_max_campbell : float, optional
-        Frequency range of the Campbell diagram (default ``f_max``).
-    bogie_name, track_name : str, optional
-        Names for the summary (default the preset names).
-
-    Returns
-    -------
-    ModesResult
-    """
-    Omega = check_number("Omega", Omega, low=0.0, high=1e4)
-    bm = BogieModel(bogie, track)
-    bending = bm.bending(f_max, Omega=Omega)
-    shapes = [bm.shapes(m) for m in bending]
-    tw = bm.torsion(torsion_f_max, bogie=False)
-    tb = bm.torsion(torsion_f_max, bogie=True)
-    y = np.linspace(0.0, bm.wheelset.length, 161)
-    th = np.array([bm.wheelset.torsion_shape(m.mode.vector, m.mode.omega, y)[0] for m in tw]) \
-        if tw else np.zeros((0, len(y)))
-    cd = None
-    if campbell is not None:
-        cd = bm.campbell(np.asarray(campbell, dtype=float), f_max_campbell or f_max)
-    return ModesResult(bogie_name or bogie.name, track_name or (track.name if track is not None else None),
-                       float(Omega), float(f_max), bending, tw, tb, bm.lateral_track(),
-                       bm.lateral_bogie(), shapes, {"y": y, "Theta": th}, cd, float(torsion_f_max),
-                       list(bm.assembly.dof_names))
+            raise ParameterError("target", type(target).__name__,
+                                 "None or a file path (the mode-shape figures need a whole figure)")
+        return fig
 
 
 # ----------------------------------------------------------------------------- figures
 _COLORS = {"U1": "red", "W1": "blue", "U2": "green", "W2": "black"}
 
 
-def plot_bending_modes(result, modes=None, ncols=4):
+def _new(fig, size):
+    if fig is None:
+        from matplotlib.figure import Figure
+
+        fig = Figure()
+    fig.set_size_inches(*size)
+    return fig
+
+
+def plot_bending_modes(result, modes=None, ncols=4, fig=None):
     """Fig. 6-style figure: vertical and horizontal projections of both wheelsets
     joined to the frame corners, one panel per bending mode.
 
@@ -218,16 +203,18 @@ def plot_bending_modes(result, modes=None, ncols=4):
         Indices of the bending modes to draw (default all).
     ncols : int
         Panels per row.
+    fig : matplotlib.figure.Figure, optional
+        Draw into this (empty) figure; default a new figure without pyplot.
 
     Returns
     -------
     matplotlib.figure.Figure
     """
-    plt = _figure()
     idx = list(range(len(result.bending))) if modes is None else list(modes)
     n = max(1, len(idx))
     nrows = int(math.ceil(n / ncols))
-    fig, axes = plt.subplots(nrows, ncols, figsize=(3.2 * ncols, 2.6 * nrows), squeeze=False)
+    fig = _new(fig, (3.2 * ncols, 2.6 * nrows))
+    axes = fig.subplots(nrows, ncols, squeeze=False)
     for ax in axes.ravel():
         ax.set_axis_off()
     for p, i in enumerate(idx):
@@ -271,20 +258,22 @@ def plot_bending_modes(result, modes=None, ncols=4):
     return fig
 
 
-def plot_torsion_modes(result):
+def plot_torsion_modes(result, fig=None):
     """Fig. 7-style figure: torsional eigenfunctions Theta(y) of the single wheelset.
 
     Parameters
     ----------
     result : ModesResult
+    fig : matplotlib.figure.Figure, optional
+        Draw into this (empty) figure; default a new figure without pyplot.
 
     Returns
     -------
     matplotlib.figure.Figure
     """
-    plt = _figure()
     n = max(1, len(result.torsion_wheelset))
-    fig, axes = plt.subplots(n, 1, figsize=(7, 1.9 * n + 0.6), squeeze=False, sharex=True)
+    fig = _new(fig, (7, 1.9 * n + 0.6))
+    axes = fig.subplots(n, 1, squeeze=False, sharex=True)
     y = result.torsion_shapes.get("y", np.zeros(1))
     for k, m in enumerate(result.torsion_wheelset):
         ax = axes[k, 0]
@@ -301,13 +290,17 @@ def plot_torsion_modes(result):
     return fig
 
 
-def plot_campbell(campbell):
+def plot_campbell(campbell, fig=None, ax=None):
     """Campbell diagram: bending natural frequencies against Omega, forward/backward whirl marked.
 
     Parameters
     ----------
     campbell : dict
         :meth:`bogietrack.bogie.BogieModel.campbell`.
+    fig : matplotlib.figure.Figure, optional
+        Draw into this (empty) figure; default a new figure without pyplot.
+    ax : matplotlib Axes, optional
+        Draw into these axes instead.
 
     Returns
     -------
@@ -315,8 +308,11 @@ def plot_campbell(campbell):
     """
     if not campbell or not campbell.get("omega_rad_s"):
         raise ParameterError("campbell", campbell, "a non-empty Campbell diagram")
-    plt = _figure()
-    fig, ax = plt.subplots(figsize=(7, 5))
+    if ax is None:
+        fig = _new(fig, (7, 5))
+        ax = fig.subplots()
+    else:
+        fig = ax.figure
     mk = {"forward": ("^", "C3"), "backward": ("v", "C0"), None: ("o", "0.4")}
     seen = set()
     for Om, fs, ws in zip(campbell["omega_rad_s"], campbell["f_hz"], campbell["whirl"]):

@@ -35,9 +35,9 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
-from .eigen import Assembly, DiscreteAttachment, find_roots
-from .errors import ParameterError, check_number
-from .modes import compute_modes
+from ..numerics import Assembly, DiscreteAttachment, find_roots
+from .._validation import ParameterError, check_number
+from ..numerics import compute_modes
 
 __all__ = ["TrackBlock", "frame_attachment", "suspension_matrix", "track_attachment", "bogie_bending_assembly",
            "bogie_bending_modes", "bogie_campbell", "lateral_bogie_modes", "FRAME_DOFS"]

@@ -51,7 +51,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .errors import check_number
+from .._validation import check_number
 
 __all__ = ["kalker_coefficients", "TABLE_G", "TABLE_NU", "TABLE_A_LT_B", "TABLE_A_GT_B"]
 

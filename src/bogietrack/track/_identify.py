@@ -39,9 +39,8 @@ import numpy as np
 from scipy.optimize import least_squares, minimize_scalar
 
 from . import reference
-from .params import (Coupling, Cushion, LateralCushion, RailSection, Support, Track,
-                     VerticalCushion)
-from .track import TrackModel, symmetric_matrices, symmetric_receptance
+from ..params import Coupling, Cushion, LateralCushion, RailSection, Support, Track, VerticalCushion
+from ._cushion import TrackModel, symmetric_matrices, symmetric_receptance
 
 __all__ = ["TRACK_DATA", "RAIL_UIC60", "base_support", "identify_track", "fit_cushion", "fit_coupling", "roll_parameters",
            "FIT_FREQS", "IDENTIFIED_TAG", "fit_cushion_pair", "BOUNDS",
@@ -469,7 +468,7 @@ def identify_track(name, half_wheelbase=1.25, freqs=FIT_FREQS):
         stiffnesses, fit errors.
     """
     if name not in TRACK_DATA:
-        from .errors import ParameterError
+        from .._validation import ParameterError
         raise ParameterError("track", name, f"must be one of {', '.join(TRACK_DATA)}")
     d = TRACK_DATA[name]
     rail = _rail()
@@ -553,7 +552,7 @@ def peak_modal_energies(freqs, alpha, f_peak, band=1.15):
         ``{"f_hz", "kinetic", "potential", "dissipation", "zeta", "rms"}``
         (``rms``: relative fit residual).
     """
-    from .errors import ParameterError
+    from .._validation import ParameterError
 
     freqs = np.asarray(freqs, dtype=float)
     alpha = np.asarray(alpha, dtype=complex)

@@ -36,19 +36,22 @@ import math
 
 import numpy as np
 
-from .bogie import BogieModel
-from .bogie_modes import suspension_matrix
-from .contact import hertz
-from .errors import ParameterError, check_number
-from .kalker import kalker_coefficients
-from .modes import Mode, _gyro, _ModeData
-from .params import Bogie, Track
-from .peaks import _check_freqs
-from .track import DOF_NAMES, TrackModel
+from ..bogie import BogieModel
+from ..bogie import suspension_matrix
+from ..contact import hertz
+from .._validation import ParameterError, check_number
+from ..contact import kalker_coefficients
+from ..numerics import Mode
+from ..numerics._modes import _gyro, _ModeData
+from ..params import Bogie, Track
+from .._validation import check_freqs
+from ..defaults import WHEEL_RINGS
+from ..track import DOF_NAMES, TrackModel
 
 __all__ = ["ModalModel", "creep_damping_coefficient", "discrete_damping"]
 
-WHEELS = ("ws1/wheel0", "ws1/wheel1", "ws2/wheel0", "ws2/wheel1")
+#: Wheel rings of the four wheels, in the order of :data:`bogietrack.defaults.WHEELS`.
+WHEELS = tuple(WHEEL_RINGS.values())
 # rail contact DOF under each wheel (track z downwards, like the wheel u of (3.4)_5)
 RAIL_UNDER = {"ws1/wheel0": "track/z3L_1", "ws1/wheel1": "track/z3R_1",
               "ws2/wheel0": "track/z3L_2", "ws2/wheel1": "track/z3R_2"}
@@ -287,7 +290,7 @@ class ModalModel:
         -------
         ndarray (n_freqs,) or (n_out, n_freqs), complex, m/N
         """
-        f = _check_freqs(freqs)
+        f = check_freqs(freqs)
         h = self._combo(force, "force")
         single = isinstance(response, dict)
         outs = np.array([self._combo(r, "response") for r in ([response] if single else response)])

@@ -7,13 +7,12 @@ importing bogietrack has no side effects.
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
-from .errors import ParameterError
+from .._validation import ParameterError
+from ._io import Result
 
 __all__ = ["TrackResult", "TracksComparison"]
 
@@ -21,47 +20,8 @@ _DIRS = ("vertical", "lateral")
 _POS = ("over_sleeper", "between_sleepers")
 
 
-def _jsonable(x):
-    if isinstance(x, dict):
-        return {k: _jsonable(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [_jsonable(v) for v in x]
-    if isinstance(x, np.ndarray):
-        return _jsonable(x.tolist())
-    if isinstance(x, (np.floating, np.integer)):
-        return x.item()
-    return x
-
-
-def _save(path, summary, arrays):
-    path = Path(path)
-    if path.suffix == ".json":
-        path.write_text(json.dumps(_jsonable(summary), indent=2) + "\n")
-    elif path.suffix == ".npz":
-        np.savez(path, summary=json.dumps(_jsonable(summary)), **arrays)
-    else:
-        raise ParameterError("path", str(path), "must end in .json or .npz")
-    return path
-
-
-def _figure():
-    import matplotlib
-
-    if matplotlib.get_backend().lower() not in ("agg", "pdf", "svg", "ps") and not _has_display():
-        matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
-def _has_display():
-    import os
-
-    return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
-
-
 @dataclass
-class TrackResult:
+class TrackResult(Result):
     """Receptances of one track: cushion model against the reference model.
 
     Attributes
@@ -100,10 +60,13 @@ class TrackResult:
     static_stiffness_lateral_n_per_m: float
     extra: dict = field(default_factory=dict)
     lateral_with_roll: dict = None
+    meta: dict = field(default_factory=dict)
 
-    def to_dict(self):
-        """JSON-ready summary (no arrays)."""
-        return _jsonable({
+    kind = "track_receptance"
+    panels = (2, 2, (11.0, 7.0))
+
+    def _summary(self):
+        return ({
             "track": self.name,
             "static_stiffness_vertical_n_per_m": self.static_stiffness_vertical_n_per_m,
             "static_stiffness_lateral_n_per_m": self.static_stiffness_lateral_n_per_m,
@@ -114,34 +77,24 @@ class TrackResult:
             **self.extra,
         })
 
-    def save(self, path):
-        """Write ``.json`` (summary) or ``.npz`` (summary and receptance arrays)."""
+    def _arrays(self):
         arrays = {"freqs_hz": self.freqs}
         for src, d in (("cushion", self.cushion), ("reference", self.reference)):
             for di in _DIRS:
                 for p in _POS:
-                    arrays[f"{src}_{di}_{p}"] = d[di][p]
-        return _save(path, self.to_dict(), arrays)
+                    if d is not None:
+                        arrays[f"{src}_{di}_{p}"] = d[di][p]
+        return arrays
 
-    def plot(self, path=None):
-        """Figs. 2/3-style plot: |receptance| (log) and phase, vertical and lateral.
-
-        Parameters
-        ----------
-        path : str or path-like, optional
-            Write the figure there (PNG, PDF, ...); otherwise return it.
-
-        Returns
-        -------
-        matplotlib.figure.Figure
-        """
-        plt = _figure()
-        fig, ax = plt.subplots(2, 2, figsize=(11, 7), sharex=True)
+    def _draw(self, fig, ax):
+        """Figs. 2/3-style plot: |receptance| (log) and phase, vertical and lateral."""
         styles = {("cushion", "over_sleeper"): ("C0", "-"), ("cushion", "between_sleepers"): ("C3", "-"),
                   ("reference", "over_sleeper"): ("C0", "--"),
                   ("reference", "between_sleepers"): ("C3", "--")}
         for j, di in enumerate(_DIRS):
             for (src, p), (c, ls) in styles.items():
+                if src == "reference" and self.reference is None:
+                    continue
                 a = (self.cushion if src == "cushion" else self.reference)[di][p]
                 lab = f"{src}, {p.replace('_', ' ')}"
                 ax[0, j].semilogy(self.freqs, np.abs(a), color=c, ls=ls, label=lab)
@@ -152,7 +105,8 @@ class TrackResult:
                     ax[0, j].semilogy(self.freqs, np.abs(a), color=c, ls=":", lw=1,
                                       label=f"cushion with rail roll, {p.replace('_', ' ')}")
                     ax[1, j].plot(self.freqs, np.degrees(np.angle(a)), color=c, ls=":", lw=1)
-            for f in self.reference_resonances_hz[di]["between_sleepers"]:
+            marks = self.reference_resonances_hz or self.resonances_hz
+            for f in marks[di]["between_sleepers"]:
                 ax[0, j].axvline(f, color="0.8", lw=0.8, zorder=0)
             ax[0, j].set_title(f"{self.name} track, {di} receptance")
             ax[0, j].set_ylabel("|receptance| (m/N)")
@@ -162,20 +116,26 @@ class TrackResult:
         ax[0, 0].legend(fontsize=8)
         ax[0, 1].legend(fontsize=7)
         fig.tight_layout()
-        if path is not None:
-            fig.savefig(path, dpi=110)
-            plt.close(fig)
-        return fig
 
 
 @dataclass
-class TracksComparison:
-    """Several tracks compared (Fig. 5): receptances and a summary table."""
+class TracksComparison(Result):
+    """Several tracks compared (Fig. 5): receptances and a summary table.
+
+    Attributes
+    ----------
+    results : list of TrackResult
+    meta : dict
+        Version, parameters and settings.
+    """
 
     results: list
+    meta: dict = field(default_factory=dict)
 
-    def to_dict(self):
-        """JSON-ready summary: one entry per track."""
+    kind = "tracks"
+    panels = (2, 2, (11.0, 7.0))
+
+    def _summary(self):
         return {r.name: r.to_dict() for r in self.results}
 
     def table(self):
@@ -187,27 +147,25 @@ class TracksComparison:
             for di in _DIRS:
                 for p in _POS:
                     c = "/".join(f"{f:.0f}" for f in r.resonances_hz[di][p])
-                    ref = "/".join(f"{f:.0f}" for f in r.reference_resonances_hz[di][p])
+                    ref = ("/".join(f"{f:.0f}" for f in r.reference_resonances_hz[di][p])
+                           if r.reference_resonances_hz else "-")
                     head = (f"{r.name:<10} {r.static_stiffness_vertical_n_per_m:11.3e} "
                             f"{r.static_stiffness_lateral_n_per_m:11.3e}") if first else " " * 34
                     rows.append(f"{head}  {di:<8} {p:<17} {c:>24}  {ref:>24}")
                     first = False
         return "\n".join(rows)
 
-    def save(self, path):
-        """Write ``.json`` or ``.npz``."""
+    def _arrays(self):
         arrays = {}
         for r in self.results:
             arrays[f"{r.name}_freqs_hz"] = r.freqs
             for di in _DIRS:
                 for p in _POS:
                     arrays[f"{r.name}_cushion_{di}_{p}"] = r.cushion[di][p]
-        return _save(path, self.to_dict(), arrays)
+        return arrays
 
-    def plot(self, path=None):
+    def _draw(self, fig, ax):
         """Fig. 5-style comparison of the cushion receptances of the tracks."""
-        plt = _figure()
-        fig, ax = plt.subplots(2, 2, figsize=(11, 7), sharex=True)
         lss = ["-", "--", ":", "-."]
         for i, r in enumerate(self.results):
             for j, di in enumerate(_DIRS):
@@ -224,7 +182,3 @@ class TracksComparison:
             ax[1, j].set_ylim(-185, 5)
         ax[0, 0].legend(fontsize=7)
         fig.tight_layout()
-        if path is not None:
-            fig.savefig(path, dpi=110)
-            plt.close(fig)
-        return fig

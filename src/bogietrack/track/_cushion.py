@@ -29,8 +29,8 @@ import dataclasses
 
 import numpy as np
 
-from .errors import ParameterError, check_number
-from .params import Cushion, LateralCushion, Track, VerticalCushion
+from .._validation import ParameterError, check_number
+from ..params import Cushion, LateralCushion, Track, VerticalCushion
 
 __all__ = [
     "DOF_NAMES", "VERTICAL_NAMES", "LATERAL_NAMES", "sleeper_phase_shift",

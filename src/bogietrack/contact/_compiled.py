@@ -23,7 +23,7 @@ def _make():
     import numba
     import numpy as np
 
-    from .creep import _strip_contact, _strip_point
+    from ._creep import _strip_contact, _strip_point
 
     point = numba.njit(_strip_point)
     # _strip_contact calls _strip_point by its global name; numba resolves globals when

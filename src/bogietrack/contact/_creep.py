@@ -29,8 +29,8 @@ import math
 
 import numpy as np
 
-from .errors import ParameterError, check_number
-from .kalker import kalker_coefficients
+from .._validation import ParameterError, check_number
+from ._kalker import kalker_coefficients
 
 __all__ = [
     "linear_creep_forces", "fastsim", "fast_creep_forces", "creep_forces",

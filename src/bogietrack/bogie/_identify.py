@@ -32,8 +32,9 @@ from pathlib import Path
 import numpy as np
 from scipy.optimize import least_squares
 
-from .bogie import PAPER_CHARACTERS, PAPER_HARD_120_8, BogieModel, match_paper_modes
-from .errors import ParameterError, check_number
+from ._characters import PAPER_CHARACTERS, PAPER_HARD_120_8, match_paper_modes
+from ._model import BogieModel
+from .._validation import ParameterError, check_number
 
 __all__ = ["PARAMETERS", "IDENTIFIED_TAG", "apply_parameters", "paper_mode_frequencies",
            "identify_bogie", "write_preset", "residual_table"]

@@ -42,16 +42,18 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.linalg import solve_banded
 
-from .errors import ParameterError, check_number
-from .params import RailSection, Support
-from .peaks import (PROMINENCE_RATIO, _check_freqs, _check_int,  # noqa: F401 (re-exported)
-                    find_peaks_resonances, peak_prominence)
+from .._validation import ParameterError as _ParameterError
+from .._validation import check_choice as _check_choice, check_freqs as _check_freqs
+from .._validation import check_int as _check_int, check_number as _check_number
+from ..params import RailSection as _RailSection, Support as _Support
+from ..numerics import PROMINENCE_RATIO, find_peaks_resonances as _find_peaks_resonances
+from ..numerics import peak_prominence as _peak_prominence
 
 __all__ = [
-    "receptance", "static_stiffness", "find_peaks_resonances", "resonances",
+    "receptance", "static_stiffness", "resonances",
     "winkler_receptance", "winkler_static_stiffness",
     "pinned_pinned_frequency_timoshenko", "timoshenko_element_matrices",
-    "peak_prominence",
+   
     "DEFAULT_N_BAYS", "DEFAULT_ELEMENTS_PER_BAY",
 ]
 
@@ -68,29 +70,23 @@ _ENDS = ("periodic", "free")
 
 
 # --------------------------------------------------------------------------- validation
-def _check_choice(name, value, choices):
-    if not isinstance(value, str) or value not in choices:
-        raise ParameterError(name, value, "must be one of " + ", ".join(repr(c) for c in choices))
-    return value
-
-
 def _check_rail(rail):
-    if not isinstance(rail, RailSection):
-        raise ParameterError("rail", rail, "must be a bogietrack.params.RailSection")
+    if not isinstance(rail, _RailSection):
+        raise _ParameterError("rail", rail, "must be a bogietrack.params.RailSection")
     for f in ("E", "G", "mass_per_length", "area", "I_vertical", "I_lateral",
               "shear_coefficient_vertical", "shear_coefficient_lateral"):
-        check_number(f"rail.{f}", getattr(rail, f), low=0.0, low_open=True)
+        _check_number(f"rail.{f}", getattr(rail, f), low=0.0, low_open=True)
     return rail
 
 
 def _check_support(support):
-    if not isinstance(support, Support):
-        raise ParameterError("support", support, "must be a bogietrack.params.Support")
+    if not isinstance(support, _Support):
+        raise _ParameterError("support", support, "must be a bogietrack.params.Support")
     for f in ("pad_k_vertical", "pad_k_lateral", "sleeper_mass",
               "ballast_k_vertical", "ballast_k_lateral"):
-        check_number(f"support.{f}", getattr(support, f), low=0.0, low_open=True)
+        _check_number(f"support.{f}", getattr(support, f), low=0.0, low_open=True)
     for f in ("pad_d_vertical", "pad_d_lateral", "ballast_d_vertical", "ballast_d_lateral"):
-        check_number(f"support.{f}", getattr(support, f), low=0.0)
+        _check_number(f"support.{f}", getattr(support, f), low=0.0)
     return support
 
 
@@ -130,7 +126,7 @@ def pinned_pinned_frequency_timoshenko(rail, sleeper_spacing, direction="vertica
     """
     _check_rail(rail)
     _check_choice("direction", direction, _DIRECTIONS)
-    ls = check_number("sleeper_spacing", sleeper_spacing, low=0.0, low_open=True)
+    ls = _check_number("sleeper_spacing", sleeper_spacing, low=0.0, low_open=True)
     EI, kGA, m, rhoI = _beam_props(rail, direction)
     k = math.pi / ls
     a = rhoI * m / kGA
@@ -155,8 +151,8 @@ def winkler_static_stiffness(EI, foundation_stiffness):
     float
         Stiffness in N/m, with ``beta = (k / (4 E I))**0.25``.
     """
-    EI = check_number("EI", EI, low=0.0, low_open=True)
-    k = check_number("foundation_stiffness", foundation_stiffness, low=0.0, low_open=True)
+    EI = _check_number("EI", EI, low=0.0, low_open=True)
+    k = _check_number("foundation_stiffness", foundation_stiffness, low=0.0, low_open=True)
     beta = (k / (4.0 * EI)) ** 0.25
     return 8.0 * EI * beta ** 3
 
@@ -187,10 +183,10 @@ def winkler_receptance(EI, mass_per_length, foundation_stiffness, freqs, foundat
     numpy.ndarray
         Complex receptance (m/N), convention ``exp(j w t)``.
     """
-    EI = check_number("EI", EI, low=0.0, low_open=True)
-    m = check_number("mass_per_length", mass_per_length, low=0.0, low_open=True)
-    k = check_number("foundation_stiffness", foundation_stiffness, low=0.0, low_open=True)
-    c = check_number("foundation_damping", foundation_damping, low=0.0)
+    EI = _check_number("EI", EI, low=0.0, low_open=True)
+    m = _check_number("mass_per_length", mass_per_length, low=0.0, low_open=True)
+    k = _check_number("foundation_stiffness", foundation_stiffness, low=0.0, low_open=True)
+    c = _check_number("foundation_damping", foundation_damping, low=0.0)
     f = _check_freqs(freqs)
     w = 2.0 * np.pi * f
     kd = k + 1j * w * c - m * w ** 2
@@ -468,14 +464,14 @@ def _common_args(rail, support, sleeper_spacing, direction, position, n_bays,
                  elements_per_bay, rail_loss_factor, ends):
     _check_rail(rail)
     _check_support(support)
-    ls = check_number("sleeper_spacing", sleeper_spacing, low=0.0, low_open=True, high=5.0)
+    ls = _check_number("sleeper_spacing", sleeper_spacing, low=0.0, low_open=True, high=5.0)
     _check_choice("direction", direction, _DIRECTIONS)
     _check_choice("position", position, _POSITIONS)
     _check_choice("ends", ends, _ENDS)
     nb = None if n_bays is None else _check_int("n_bays", n_bays, 2, even=True)
     epb = (DEFAULT_ELEMENTS_PER_BAY if elements_per_bay is None
            else _check_int("elements_per_bay", elements_per_bay, 2, even=True))
-    eta = check_number("rail_loss_factor", rail_loss_factor, low=0.0, high=1.0)
+    eta = _check_number("rail_loss_factor", rail_loss_factor, low=0.0, high=1.0)
     return ls, nb, epb, eta
 
 
@@ -532,16 +528,16 @@ def receptance(rail, support, sleeper_spacing, freqs, *, direction="vertical",
     ls, nb, epb, eta = _common_args(rail, support, sleeper_spacing, direction, position,
                                     n_bays, elements_per_bay, rail_loss_factor, ends)
     if ends == "free" and nb is None:
-        raise ParameterError("n_bays", n_bays, 'must be given with ends="free"')
+        raise _ParameterError("n_bays", n_bays, 'must be given with ends="free"')
     f = _check_freqs(freqs)
-    xt = float(check_number("transfer_distance", transfer_distance, low=-50.0, high=50.0))
+    xt = float(_check_number("transfer_distance", transfer_distance, low=-50.0, high=50.0))
     need = int(math.ceil(abs(xt) / ls + 1e-9))
     if nb is None:
         half_bays = max(DEFAULT_N_BAYS // 2, need + 1)
     else:
         half_bays = nb // 2
         if need > half_bays:
-            raise ParameterError("transfer_distance", transfer_distance,
+            raise _ParameterError("transfer_distance", transfer_distance,
                                  f"must lie in the explicit part of the track, |d| <= "
                                  f"{half_bays * ls:g} m for n_bays = {nb}")
     omega = 2.0 * np.pi * f
@@ -633,7 +629,7 @@ def resonances(rail, support, sleeper_spacing, *, direction="vertical",
     _check_rail(rail)
     _check_support(support)
     _check_choice("direction", direction, _DIRECTIONS)
-    ls = check_number("sleeper_spacing", sleeper_spacing, low=0.0, low_open=True, high=5.0)
+    ls = _check_number("sleeper_spacing", sleeper_spacing, low=0.0, low_open=True, high=5.0)
     f0 = pinned_pinned_frequency_timoshenko(rail, ls, direction)
     f = np.geomspace(10.0, 1.6 * f0, _check_int("n_freqs", n_freqs, 100))
 
@@ -649,23 +645,23 @@ def resonances(rail, support, sleeper_spacing, *, direction="vertical",
         return int(np.argmax(np.where(sel, pr, -np.inf))) if np.any(sel) else None
 
     curves = {p: curve(1.0, p) for p in _POSITIONS}
-    peaks = {p: find_peaks_resonances(f, curves[p], n=None) for p in _POSITIONS}
+    peaks = {p: _find_peaks_resonances(f, curves[p], n=None) for p in _POSITIONS}
     fb, pb = peaks["between_sleepers"]
     j = best(fb, pb, np.abs(fb / f0 - 1.0) < 0.15)
     pp = {"between_sleepers": (fb[j], pb[j], "peak") if j is not None else
-          (f0, min(1.0, peak_prominence(f, curves["between_sleepers"], f0)), "closed form")}
+          (f0, min(1.0, _peak_prominence(f, curves["between_sleepers"], f0)), "closed form")}
     fpp = pp["between_sleepers"][0]
     fs, ps = peaks["over_sleeper"]
     j = best(fs, ps, np.abs(fs / fpp - 1.0) < 0.05)
     pp["over_sleeper"] = ((fs[j], ps[j], "peak") if j is not None else
-                          (fpp, min(1.0, peak_prominence(f, curves["over_sleeper"], fpp)), "absent"))
+                          (fpp, min(1.0, _peak_prominence(f, curves["over_sleeper"], fpp)), "absent"))
     out = {"over_sleeper": None, "between_sleepers": None, "prominence": {}, "method": {}}
     for pos in _POSITIONS:
         found = [None, None]
         for factor in (1.0, 0.1, 0.01):
             if all(found):
                 break
-            fp, pr = peaks[pos] if factor == 1.0 else find_peaks_resonances(
+            fp, pr = peaks[pos] if factor == 1.0 else _find_peaks_resonances(
                 f, curve(factor, pos), n=None)
             sel = fp < 0.85 * fpp
             fp, pr = fp[sel], pr[sel]
@@ -680,7 +676,7 @@ def resonances(rail, support, sleeper_spacing, *, direction="vertical",
             if item is None:
                 res.append((math.nan, math.nan, "not found"))
             elif item[2] != "peak":
-                res.append((item[0], min(1.0, peak_prominence(f, curves[pos], item[0])), item[2]))
+                res.append((item[0], min(1.0, _peak_prominence(f, curves[pos], item[0])), item[2]))
             else:
                 res.append(item)
         res.append(pp[pos])

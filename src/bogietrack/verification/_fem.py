@@ -24,7 +24,7 @@ import math
 import numpy as np
 import scipy.linalg
 
-from .errors import ParameterError, check_number
+from .._validation import ParameterError, check_number
 
 __all__ = ["WheelsetFE", "fe_natural_frequencies", "FESystemFRF"]
 
@@ -315,9 +315,10 @@ class FESystemFRF:
     """
 
     def __init__(self, bogie, track, *, v0=55.6, Omega=None, h_max=0.05, creep=True):
-        from .bogie import BogieModel
-        from .modal import WHEELS, creep_damping_coefficient, discrete_damping
-        from .track import TrackModel
+        from ..bogie import BogieModel
+        from ..analysis import creep_damping_coefficient, discrete_damping
+        from ..defaults import WHEEL_RINGS
+        from ..track import TrackModel
 
         Om = v0 / bogie.wheel.radius if Omega is None else float(Omega)
         bm = BogieModel(bogie, track)
@@ -347,7 +348,7 @@ class FESystemFRF:
         self.asm, self.torsion, self.nb, self.nt = asm, tor, nb, nt
         F11 = creep_damping_coefficient(bogie, track, v0) if creep else 0.0
         r0 = bogie.wheel.radius
-        for w in WHEELS:
+        for w in WHEEL_RINGS.values():
             name, lab = w.split("/")
             c = np.zeros(n)
             c[self.index(f"{name}/w@{lab}")] = 1.0

@@ -44,10 +44,10 @@ import numpy as np
 import scipy.integrate
 from scipy.linalg.lapack import dposv as _dposv
 
-from .contact import WheelRailContact
-from .errors import ParameterError, check_number
-from .modal import RAIL_UNDER, WHEELS, ModalModel
-from .track import DOF_NAMES
+from ..contact import WheelRailContact
+from .._validation import ParameterError, check_number
+from ._modal_equations import RAIL_UNDER, WHEELS, ModalModel
+from ..track import DOF_NAMES
 
 __all__ = ["Simulation"]
 
@@ -158,7 +158,7 @@ class Simulation:
         self._lin_curve = -self.modal.creep_coefficient * self.v0 * self.xi_curve
         tm = self._tm
         ls = tm.track.sleeper_spacing
-        from .track import sleeper_phase_shift
+        from ..track import sleeper_phase_shift
 
         dt1, dt2 = sleeper_phase_shift(tm.half_wheelbase, ls, tm.v0)
         self._px = 2 * math.pi * tm.v0 / ls
@@ -459,7 +459,7 @@ class Simulation:
             and the reason) if the integration stopped early, and the arrays hold
             what was computed up to then.
         """
-        from .simulation_result import SimulationResult
+        from ..results import SimulationResult
 
         t_end = check_number("t_end", t_end, low=t_start, low_open=True, high=100.0)
         N = self.N

@@ -32,11 +32,9 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.special import ellipe, ellipk
 
-from .creep import (_CLOSED_LAWS, _FAST_LAWS, _METHODS, _arr, _nu, _out, _strip_matrix,
-                    _strip_contact, _strip_rows, _strip_sums, creep_forces, fast_creep_forces,
-                    fastsim, linear_creep_forces, saturation_coefficient)
-from .errors import ParameterError, check_number
-from .kalker import kalker_coefficients
+from ._creep import _CLOSED_LAWS, _FAST_LAWS, _METHODS, _arr, _nu, _out, _strip_matrix, _strip_contact, _strip_rows, _strip_sums, creep_forces, fast_creep_forces, fastsim, linear_creep_forces, saturation_coefficient
+from .._validation import ParameterError, check_number
+from ._kalker import kalker_coefficients
 
 __all__ = [
     "HertzContact", "hertz", "hertz_normal_force", "kalker_coefficients",
@@ -531,7 +529,7 @@ class WheelRailContact:
                 is type(phi) is np.ndarray and load.ndim == 1
                 and load.shape == xi.shape == eta.shape == phi.shape and load.size <= 8):
             if self._kernel is False:
-                from .accel import strip_kernel
+                from ._compiled import strip_kernel
 
                 self._kernel = strip_kernel()
             if self._kernel is not None and load.dtype == xi.dtype == eta.dtype == phi.dtype \

@@ -6,16 +6,16 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .errors import ParameterError
-from .results import _figure, _save
+from .._validation import ParameterError
+from ..defaults import WHEELS
+from ._io import Result
 
 __all__ = ["SimulationResult"]
 
-WHEEL_LABELS = ("ws1 left", "ws1 right", "ws2 left", "ws2 right")
 
 
 @dataclass
-class SimulationResult:
+class SimulationResult(Result):
     """Time histories of the bogie-track simulation.
 
     Attributes
@@ -41,6 +41,8 @@ class SimulationResult:
         Solver message; on failure the time and the reason.
     info : dict
         Speed, spin, track, numbers of modes, switches, RHS evaluations.
+    meta : dict
+        Version, parameters and run settings.
     """
 
     t: np.ndarray
@@ -54,6 +56,10 @@ class SimulationResult:
     success: bool
     message: str
     info: dict = field(default_factory=dict)
+    meta: dict = field(default_factory=dict)
+
+    kind = "simulation"
+    panels = (2, 2, (10.0, 7.0))
 
     @classmethod
     def from_solution(cls, sim, t, y, success, message, nfev):
@@ -112,56 +118,32 @@ class SimulationResult:
             out[name] = d
         return out
 
-    def to_dict(self):
-        """JSON summary: success, message, info and :meth:`summary`."""
+    def _summary(self):
         return {"success": self.success, "message": self.message, "info": self.info,
                 "t_end_s": float(self.t[-1]) if self.t.size else None,
-                "wheels": list(WHEEL_LABELS), "summary": self.summary()}
+                "wheels": list(WHEELS), "summary": self.summary()}
 
-    def save(self, path):
-        """Write ``.json`` (summary) or ``.npz`` (all time histories + summary).
+    def _arrays(self):
+        return {k: getattr(self, k) for k in ("t", "Q", "Fx", "slip", "torque", "u", "w", "r")}
 
-        Parameters
-        ----------
-        path : str or Path
-
-        Returns
-        -------
-        Path
-        """
-        arrays = {k: getattr(self, k) for k in ("t", "Q", "Fx", "slip", "torque", "u", "w", "r")}
-        return _save(path, self.to_dict(), arrays)
-
-    def plot(self, path=None, wheels=(1, 3), t_from=None):
+    def _draw(self, fig, ax, wheels=(1, 3), t_from=None):
         """Fig. 9-style figure: contact force, torque, slip and wheel-centre orbit.
 
-        Parameters
-        ----------
-        path : str or Path, optional
-            Save the figure there.
-        wheels : sequence of int
-            Wheel indices (0-3; default the right wheels of both wheelsets, as the paper).
-        t_from : float, optional
-            Plot from this time (s).
-
-        Returns
-        -------
-        matplotlib Figure
+        ``wheels``: wheel indices 0-3 (default the right wheels of both wheelsets,
+        as the paper); ``t_from``: plot from this time (s).
         """
         for k in wheels:
             if k not in (0, 1, 2, 3):
                 raise ParameterError("wheels", wheels, "indices 0-3")
-        plt = _figure()
-        fig, ax = plt.subplots(2, 2, figsize=(10, 7))
         m = self.window(self.t[0] if t_from is None else t_from)
         t = self.t[m]
         styles = ("-", "--", "-.", ":")
         for j, k in enumerate(wheels):
             ls = styles[j % 4]
-            ax[0, 0].plot(t, self.Q[k, m] / 1e3, ls, label=WHEEL_LABELS[k])
-            ax[0, 1].plot(t, self.torque[k, m], ls, label=WHEEL_LABELS[k])
-            ax[1, 0].plot(t, self.slip[k, m], ls, label=WHEEL_LABELS[k])
-            ax[1, 1].plot(1e6 * self.w[k, m], 1e6 * self.u[k, m], ls, label=WHEEL_LABELS[k])
+            ax[0, 0].plot(t, self.Q[k, m] / 1e3, ls, label=WHEELS[k])
+            ax[0, 1].plot(t, self.torque[k, m], ls, label=WHEELS[k])
+            ax[1, 0].plot(t, self.slip[k, m], ls, label=WHEELS[k])
+            ax[1, 1].plot(1e6 * self.w[k, m], 1e6 * self.u[k, m], ls, label=WHEELS[k])
         ax[0, 0].axhline(self.info.get("static_wheel_load_n", 0.0) / 1e3, color="k", lw=0.8, ls="--")
         ax[0, 0].set(xlabel="t (s)", ylabel="Q (kN)", title="vertical contact force")
         ax[0, 1].set(xlabel="t (s)", ylabel="torque (N m)", title="axle torque wheel-disk")
@@ -174,9 +156,6 @@ class SimulationResult:
         fig.suptitle(f"{self.info.get('bogie', '')} on the {self.info.get('track', '')} track, "
                      f"v0 = {self.info.get('v0_m_per_s', 0):g} m/s")
         fig.tight_layout()
-        if path is not None:
-            fig.savefig(path, dpi=110, bbox_inches="tight")
-        return fig
 
 
 def _dominant(t, x, n=3):

@@ -5,8 +5,7 @@ The natural bending and torsional vibrations of the wheelset axles (3.7)-(3.9)
 are computed with the *exact dynamic-stiffness* method instead of the raw
 coefficient determinant ``det C(omega) = 0`` of (3.9).  The exact members
 (uniform axle segments, Euler-Bernoulli bending and St-Venant torsion) are in
-:mod:`bogietrack.members`; their names are re-exported here, so
-``from bogietrack.eigen import bending_member_stiffness`` keeps working.
+:mod:`bogietrack.wheelset` (the components supply them to the assembly).
 
 Natural frequencies are counted with the Wittrick-Williams theorem
 
@@ -26,10 +25,6 @@ DiscreteAttachment, Assembly
     ``K_d - omega^2 M_d + j omega G_d``.
 find_roots
     bisection on the W-W count plus Brent refinement on the crossing eigenvalue.
-bending_member_stiffness, torsion_member_stiffness, bending_member_pole_factor,
-bending_member_clamped_count, torsion_member_clamped_count, bending_shape_matrix,
-torsion_shape_matrix
-    re-exported from :mod:`bogietrack.members`.
 """
 
 from __future__ import annotations
@@ -41,16 +36,9 @@ import numpy as np
 import scipy.linalg
 import scipy.optimize
 
-from .errors import ParameterError, check_number
-from .members import (bending_member_clamped_count, bending_member_pole_factor,
-                      bending_member_stiffness, bending_shape_matrix,
-                      torsion_member_clamped_count, torsion_member_stiffness,
-                      torsion_shape_matrix)
+from .._validation import ParameterError, check_number
 
 __all__ = [
-    "bending_member_stiffness", "bending_member_clamped_count", "bending_shape_matrix",
-    "bending_member_pole_factor",
-    "torsion_member_stiffness", "torsion_member_clamped_count", "torsion_shape_matrix",
     "negative_count", "DiscreteAttachment", "Assembly", "find_roots", "RootResult",
 ]
 

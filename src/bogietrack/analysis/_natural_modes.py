@@ -1,0 +1,57 @@
+"""Natural vibrations of the bogie-track system, Sec. 3.1 and 4.1: bending (3.9), torsion,
+lateral (3.6) and the Campbell diagram, collected in a :class:`bogietrack.results.ModesResult`."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..bogie import BogieModel
+from .._validation import check_number
+from ..results import ModesResult
+
+__all__ = ["modes_result"]
+
+
+def modes_result(bogie, track, *, Omega=120.8, f_max=250.0, torsion_f_max=1300.0,
+                 campbell=None, f_max_campbell=None, bogie_name=None, track_name=None, model=None):
+    """Run every natural-vibration analysis of Sec. 3.1 and collect a :class:`ModesResult`.
+
+    Parameters
+    ----------
+    bogie : Bogie
+    track : Track or None
+    Omega : float
+        Spin (rad/s).
+    f_max : float
+        Bending range (Hz).
+    torsion_f_max : float
+        Torsion range (Hz).
+    campbell : sequence of float, optional
+        Spin values (rad/s) for a Campbell diagram (e.g. ``numpy.linspace(0, 250, 26)``).
+    f_max_campbell : float, optional
+        Frequency range of the Campbell diagram (default ``f_max``).
+    bogie_name, track_name : str, optional
+        Names for the summary (default the preset names).
+    model : BogieModel, optional
+        The bogie model of ``bogie`` on ``track``, when already built.
+
+    Returns
+    -------
+    ModesResult
+    """
+    Omega = check_number("Omega", Omega, low=0.0, high=1e4)
+    bm = BogieModel(bogie, track) if model is None else model
+    bending = bm.bending(f_max, Omega=Omega)
+    shapes = [bm.shapes(m) for m in bending]
+    tw = bm.torsion(torsion_f_max, bogie=False)
+    tb = bm.torsion(torsion_f_max, bogie=True)
+    y = np.linspace(0.0, bm.wheelset.length, 161)
+    th = np.array([bm.wheelset.torsion_shape(m.mode.vector, m.mode.omega, y)[0] for m in tw]) \
+        if tw else np.zeros((0, len(y)))
+    cd = None
+    if campbell is not None:
+        cd = bm.campbell(np.asarray(campbell, dtype=float), f_max_campbell or f_max)
+    return ModesResult(bogie_name or bogie.name, track_name or (track.name if track is not None else None),
+                       float(Omega), float(f_max), bending, tw, tb, bm.lateral_track(),
+                       bm.lateral_bogie(), shapes, {"y": y, "Theta": th}, cd, float(torsion_f_max),
+                       list(bm.assembly.dof_names))
