@@ -15,7 +15,7 @@ from bogietrack.analysis import ModalModel
 def main():
     b, t = bt.presets.bogie("25ANa"), bt.presets.track("hard")
     t0 = time.perf_counter()
-    mm = ModalModel(b, t, f_max=2000.0)
+    mm = ModalModel(b, t, basis_f_max=2000.0)
     t1 = time.perf_counter()
     print(f"modal model, basis below 2000 Hz ({mm.n_bending} bending + {mm.n_torsion} torsion): "
           f"{t1 - t0:.2f} s")

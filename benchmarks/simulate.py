@@ -41,11 +41,11 @@ def main():
         law = _per_call(lambda: c.creep_forces(Q, xi, eta, phi), n)
         how = ""
         if name == "strip":
-            how = " (compiled kernel, bogietrack[fast])" if c._kernel else " (float path, numba absent)"
+            how = " (compiled kernel, bogietrack[fast])" if c.kernel else " (float path, numba absent)"
         print(f"creep law {name!r}{how}, four wheels (xi, eta, phi): {1e6 * law:.1f} us = "
               f"{100 * law / rhs:.1f} % of one RHS evaluation")
-        if name == "strip" and c._kernel:
-            law = _per_call(lambda: c._strip_few(Q, xi, eta, phi), n)
+        if name == "strip" and c.kernel:
+            law = _per_call(lambda: c.strip_few(Q, xi, eta, phi), n)
             print(f"creep law 'strip' without numba (float path): {1e6 * law:.1f} us = "
                   f"{100 * law / rhs:.1f} % of one RHS evaluation")
     for name, opts in (("without unbalance", {"unbalance": False}),

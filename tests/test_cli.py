@@ -40,7 +40,6 @@ def test_preset_show_round_trips(capsys, tmp_path):
 
 @pytest.fixture(scope="module")
 def hard_json():
-    from bogietrack.cli import _parser
 
     import contextlib
     import io

@@ -4,7 +4,6 @@ example notebooks run."""
 import importlib
 import inspect
 import json
-import os
 import pkgutil
 import sys
 from pathlib import Path
@@ -62,10 +61,14 @@ def test_no_prints_in_library():
             assert not line.lstrip().startswith("print("), f"{p.name}:{i} prints"
 
 
-NOTEBOOKS = sorted((ROOT / "examples").glob("*.ipynb"))
+#: Notebooks that run in a few seconds: in the default test run; the others behind -m notebooks.
+QUICK_NOTEBOOKS = {"fig02_soft_track_receptance.ipynb", "fig03_hard_track_receptance.ipynb",
+                   "fig05_tracks_compared.ipynb", "fig07_torsion_modes.ipynb"}
+NOTEBOOKS = [pytest.param(p, id=p.name, marks=() if p.name in QUICK_NOTEBOOKS else pytest.mark.notebooks)
+             for p in sorted((ROOT / "examples").glob("*.ipynb"))]
 
 
-@pytest.mark.parametrize("nb", NOTEBOOKS, ids=[p.name for p in NOTEBOOKS])
+@pytest.mark.parametrize("nb", NOTEBOOKS)
 def test_example_notebooks_run(nb, tmp_path, monkeypatch):
     import matplotlib
 

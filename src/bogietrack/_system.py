@@ -27,8 +27,9 @@ class System:
     ----------
     bogie : Bogie
         ``bogietrack.presets.bogie(name)``.
-    track : Track
-        ``bogietrack.presets.track(name)``.
+    track : Track or None
+        ``bogietrack.presets.track(name)``; ``None`` for the bogie alone (only
+        :meth:`modes` and :meth:`wheelset_modes` need no track).
     v0 : float, optional
         Train speed (m/s), default :data:`bogietrack.defaults.V0`.
     Omega : float, optional
@@ -49,9 +50,9 @@ class System:
         if not isinstance(bogie, Bogie):
             raise ParameterError("bogie", type(bogie).__name__, "must be a bogietrack Bogie "
                                  "(bogietrack.presets.bogie(name))")
-        if not isinstance(track, Track):
+        if track is not None and not isinstance(track, Track):
             raise ParameterError("track", type(track).__name__, "must be a bogietrack Track "
-                                 "(bogietrack.presets.track(name))")
+                                 "(bogietrack.presets.track(name)) or None")
         object.__setattr__(self, "_bogie", bogie)
         object.__setattr__(self, "_track", track)
         object.__setattr__(self, "_v0", check_number("v0", v0, low=0.0, low_open=True, high=120.0))
@@ -66,7 +67,7 @@ class System:
         raise AttributeError(f"System parameters are immutable; make a new System to change {name!r}")
 
     def __repr__(self):
-        return (f"System(bogie={self._bogie.name!r}, track={self._track.name!r}, v0={self._v0!r}, "
+        return (f"System(bogie={self._bogie.name!r}, track={getattr(self._track, 'name', None)!r}, v0={self._v0!r}, "
                 f"Omega={self._Omega!r})")
 
     # ------------------------------------------------------------------ parameters
@@ -104,10 +105,17 @@ class System:
         """
         from . import __version__, presets
 
-        return {"bogietrack_version": __version__, "bogie": self._bogie.name, "track": self._track.name,
+        trk = self._track
+        return {"bogietrack_version": __version__, "bogie": self._bogie.name,
+                "track": None if trk is None else trk.name,
                 "v0_m_per_s": self._v0, "Omega_rad_per_s": self._Omega,
-                "parameters": {"bogie": presets.dumps(self._bogie), "track": presets.dumps(self._track)},
+                "parameters": {"bogie": presets.dumps(self._bogie),
+                               "track": None if trk is None else presets.dumps(trk)},
                 "settings": settings}
+
+    def _need_track(self, analysis):
+        if self._track is None:
+            raise ParameterError("track", None, f"{analysis} needs a track (System(bogie, track))")
 
     # ------------------------------------------------------------------ model parts (cached)
     def _cached(self, key, build):
@@ -136,6 +144,7 @@ class System:
         """
         from .track import TrackModel
 
+        self._need_track("the track model")
         return self._cached(("track_model",), lambda: TrackModel(
             self._track, half_wheelbase=self._bogie.frame.half_wheelbase, v0=self._v0))
 
@@ -156,10 +165,11 @@ class System:
         """
         from .analysis import ModalModel
 
+        self._need_track("the modal model")
         fb = check_number("basis_f_max", basis_f_max, low=1.0, high=5000.0)
         creep = check_bool("creep", creep)
         return self._cached(("modal_model", fb, creep), lambda: ModalModel(
-            self._bogie, self._track, v0=self._v0, f_max=fb, Omega=self._Omega, creep=creep))
+            self._bogie, self._track, v0=self._v0, basis_f_max=fb, Omega=self._Omega, creep=creep))
 
     # ------------------------------------------------------------------ analyses
     def track_receptance(self, freqs=None, with_reference=True):
@@ -179,6 +189,7 @@ class System:
         """
         from .analysis import track_result
 
+        self._need_track("track_receptance")
         with_reference = check_bool("with_reference", with_reference)
         res = track_result(self._track, self._bogie.frame.half_wheelbase, freqs, with_reference)
         res.meta = self.meta(analysis="track_receptance", with_reference=with_reference,
@@ -221,6 +232,40 @@ class System:
         res.meta = self.meta(analysis="modes", bending_f_max_hz=fb, torsion_f_max_hz=ft,
                              campbell_rad_per_s=None if cd is None else cd.tolist())
         return res
+
+    def wheelset_modes(self, bending_f_max=defaults.BENDING_F_MAX, free=True, springs=None,
+                       torsion_f_max=defaults.TORSION_F_MAX):
+        """Natural vibrations of one wheelset on its own, free-free or on a rig's springs.
+
+        Parameters
+        ----------
+        bending_f_max : float
+            Bending range (Hz).
+        free : bool
+            Free-free (hammer test); otherwise on ground springs at the axle boxes.
+        springs : (float, float), optional
+            Vertical and longitudinal rig stiffness per axle box (N/m); default the
+            primary suspension.
+        torsion_f_max : float
+            Torsion range (Hz).
+
+        Returns
+        -------
+        bogietrack.results.WheelsetModesResult
+        """
+        from .bogie import single_wheelset_modes
+        from .results import WheelsetModesResult
+
+        fb = check_number("bending_f_max", bending_f_max, low=1.0, high=2000.0)
+        ft = check_number("torsion_f_max", torsion_f_max, low=1.0, high=5000.0)
+        free = check_bool("free", free)
+        if springs is not None and (free or len(springs) != 2):
+            raise ParameterError("springs", springs, "two stiffnesses (kz, kx) and only with free=False")
+        d = single_wheelset_modes(self._bogie, fb, Omega=self._Omega, free=free, springs=springs,
+                                  torsion_f_max=ft)
+        return WheelsetModesResult(self._bogie.name, d, self.meta(
+            analysis="wheelset_modes", bending_f_max_hz=fb, torsion_f_max_hz=ft, free=free,
+            springs=None if springs is None else [float(x) for x in springs]))
 
     def frf(self, freqs=None, wheel=defaults.FRF_WHEEL, basis_f_max=defaults.BASIS_F_MAX, residual=True,
             formula="complex"):

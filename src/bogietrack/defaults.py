@@ -43,7 +43,7 @@ CAMPBELL_SPIN_MAX = 250.0
 CAMPBELL_POINTS = 11
 
 #: End time of a simulation (s) when none is given.
-T_END = 0.3
+T_END = 0.5
 
 #: Track receptance grid (Hz), Figs. 2, 3, 5.
 RECEPTANCE_F_MIN = 2.0

@@ -1,7 +1,7 @@
 """Frequency response functions of the bogie-track system, (3.14)-(3.17), Fig. 8.
 
 A harmonic vertical force pair of unit amplitude acts between one wheel and the
-rail under it (Sec. 4.2); the modal equations of :class:`bogietrack.modal.ModalModel`
+rail under it (Sec. 4.2); the modal equations of :class:`bogietrack.analysis.ModalModel`
 (bending and torsion bases, projected damping, gyroscopic couples, linearised
 creep) give the complex receptances of
 
@@ -25,17 +25,14 @@ import numpy as np
 
 from .._validation import ParameterError
 from .._validation import check_freqs
+from ..numerics import peak_indices
 from ..defaults import FRF_DF, FRF_F_MAX, FRF_F_MIN, FRF_WHEEL, WHEEL_RINGS, WHEELS
 from ..results import FRFResult
 
 __all__ = ["frf"]
 
 def _peaks(freqs, y):
-    import scipy.signal
-
-    y = np.abs(y)
-    idx = scipy.signal.find_peaks(y, prominence=0.05 * y.max())[0]
-    return [float(freqs[i]) for i in idx]
+    return [float(freqs[i]) for i in peak_indices(np.abs(y), rel_prominence=0.05)]
 
 
 def frf(model, freqs=None, wheel=FRF_WHEEL, residual=True, formula="complex"):
@@ -43,7 +40,7 @@ def frf(model, freqs=None, wheel=FRF_WHEEL, residual=True, formula="complex"):
 
     Parameters
     ----------
-    model : bogietrack.modal.ModalModel
+    model : bogietrack.analysis.ModalModel
     freqs : array_like, optional
         Frequencies (Hz); default 1-1300 Hz every 1 Hz.
     wheel : str
@@ -78,8 +75,8 @@ def frf(model, freqs=None, wheel=FRF_WHEEL, residual=True, formula="complex"):
     cfr = kc * np.abs(1.0 - kc * rec["relative"])
     paper = None
     if formula == "paper":
-        e_in = model._combo(pair, "force")
-        e_out = model._combo(pair, "response")
+        e_in = model.combination(pair, "force")
+        e_out = model.combination(pair, "response")
         paper = np.empty(f.size)
         for k, fk in enumerate(f):
             R = np.linalg.solve(model.dynamic_matrix(2 * math.pi * fk), e_in)
@@ -87,7 +84,7 @@ def frf(model, freqs=None, wheel=FRF_WHEEL, residual=True, formula="complex"):
     peaks = {k: _peaks(f, v) for k, v in rec.items()}
     peaks["contact_force"] = _peaks(f, cfr)
     info = {"n_bending_modes": model.n_bending, "n_torsion_modes": model.n_torsion,
-            "basis_f_max_hz": model.f_max, "v0_m_per_s": model.v0, "Omega_rad_per_s": model.Omega,
+            "basis_f_max_hz": model.basis_f_max, "v0_m_per_s": model.v0, "Omega_rad_per_s": model.Omega,
             "creep_damping_n_s_per_m": model.creep_coefficient, "hertz_stiffness_n_per_m": kc,
             "residual": bool(residual)}
     return FRFResult(model.track.name, wheel, f, rec, cfr, paper, peaks, info)

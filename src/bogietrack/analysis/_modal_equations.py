@@ -38,14 +38,14 @@ import numpy as np
 
 from ..bogie import BogieModel
 from ..bogie import suspension_matrix
-from ..contact import hertz
+from ..contact import static_hertz
 from .._validation import ParameterError, check_number
 from ..contact import kalker_coefficients
 from ..numerics import Mode
-from ..numerics._modes import _gyro, _ModeData
+from ..numerics import gyroscopic_matrix, ModeData
 from ..params import Bogie, Track
 from .._validation import check_freqs
-from ..defaults import WHEEL_RINGS
+from ..defaults import V0, WHEEL_RINGS
 from ..track import DOF_NAMES, TrackModel
 
 __all__ = ["ModalModel", "creep_damping_coefficient", "discrete_damping"]
@@ -76,8 +76,7 @@ def creep_damping_coefficient(bogie, track, v0):
     """
     v0 = check_number("v0", v0, low=0.0, low_open=True, high=120.0)
     rail = track.rail
-    h = hertz(bogie.static_wheel_load, bogie.wheel.radius, rail.head_radius, rail.E, rail.nu,
-              bogie.wheel.transverse_radius)
+    h = static_hertz(bogie, track)
     c11 = kalker_coefficients(float(h.a / h.b), rail.nu)[0]
     return float(rail.G * h.a * h.b * c11 / v0)
 
@@ -92,7 +91,7 @@ def discrete_damping(assembly, model, bogie, track_model):
 
     Parameters
     ----------
-    assembly : bogietrack.eigen.Assembly
+    assembly : bogietrack.numerics.Assembly
         Bending assembly of :meth:`bogietrack.bogie.BogieModel.bending_assembly`.
     model : WheelsetModel
         Supplies the axle-box positions.
@@ -108,7 +107,7 @@ def discrete_damping(assembly, model, bogie, track_model):
     names = [a.name for a in assembly.attachments]
     pri, sec = bogie.primary, bogie.secondary
     _, Cf = suspension_matrix(model, bogie, (pri.dz, pri.dx), (sec.dz, sec.dx))
-    idx = assembly._att_idx[names.index("frame")]
+    idx = assembly.attachment_indices[names.index("frame")]
     C[np.ix_(idx, idx)] += Cf
     if track_model is not None and "track" in names:
         _, D, _ = track_model.mean_matrices()
@@ -130,8 +129,8 @@ class ModalModel:
     track : Track
     v0 : float
         Train speed (m/s); sets ``Omega = v0 / r0`` and the creep damping.
-    f_max : float
-        Modal basis: all bending and torsion modes below ``f_max`` (Hz); the
+    basis_f_max : float
+        Modal basis: all bending and torsion modes below ``basis_f_max`` (Hz); the
         paper used 55 bending and 6 torsion modes below 1300 Hz.
     Omega : float, optional
         Wheelset spin for the gyroscopic matrix (rad/s), default ``v0 / r0``.
@@ -151,35 +150,35 @@ class ModalModel:
     Examples
     --------
     >>> import bogietrack as bt
-    >>> from bogietrack.modal import ModalModel
-    >>> mm = ModalModel(bt.presets.bogie("25ANa"), bt.presets.track("hard"), f_max=300.0)
+    >>> from bogietrack.analysis import ModalModel
+    >>> mm = ModalModel(bt.presets.bogie("25ANa"), bt.presets.track("hard"), basis_f_max=300.0)
     >>> mm.n_bending, mm.n_torsion
     (29, 4)
     """
 
-    def __init__(self, bogie, track, *, v0=55.6, f_max=1300.0, Omega=None, creep=True):
+    def __init__(self, bogie, track, *, v0=V0, basis_f_max=1300.0, Omega=None, creep=True):
         if not isinstance(bogie, Bogie):
             raise ParameterError("bogie", type(bogie).__name__, "a bogietrack Bogie")
         if not isinstance(track, Track):
             raise ParameterError("track", type(track).__name__, "a bogietrack Track")
         self.bogie, self.track = bogie, track
         self.v0 = check_number("v0", v0, low=0.0, low_open=True, high=120.0)
-        self.f_max = check_number("f_max", f_max, low=0.0, low_open=True, high=5000.0)
+        self.basis_f_max = check_number("basis_f_max", basis_f_max, low=0.0, low_open=True, high=5000.0)
         self.Omega = (self.v0 / bogie.wheel.radius if Omega is None
                       else check_number("Omega", Omega, low=-1e4, high=1e4))
         self.bm = BogieModel(bogie, track)
         self.track_model = TrackModel(track, half_wheelbase=bogie.frame.half_wheelbase, v0=self.v0)
         # bending basis at Omega = 0 (3.10)
-        self.bending_modes = self.bm.bending(self.f_max, Omega=0.0)
+        self.bending_modes = self.bm.bending(self.basis_f_max, Omega=0.0)
         self.bending_assembly = self.bm.assembly
         Pb = np.array([m.mode.vector for m in self.bending_modes]).T
         if np.iscomplexobj(Pb):
             Pb = Pb.real
         self.Phi_b = Pb
         # torsion basis per wheelset: rigid rotation + elastic modes
-        tmodes = self.bm.torsion(self.f_max, bogie=False)
+        tmodes = self.bm.torsion(self.basis_f_max, bogie=False)
         self.torsion_assembly = asm_t = self.bm.torsion_assembly
-        mdt = _ModeData(asm_t)
+        mdt = ModeData(asm_t)
         ones = np.ones(asm_t.ndof)
         jp, _ = mdt.products(ones, 0.0, ones, 0.0)
         rigid = Mode(0.0, ones / math.sqrt(jp.real), jp.real)
@@ -193,7 +192,7 @@ class ModalModel:
                                        2 * [m.omega for m in self.torsion_modes]])
         self.kinds = ["bending"] * self.n_bending + ["torsion"] * self.n_torsion
         self.N = N = self.n_bending + self.n_torsion
-        self._nt1 = nt1
+        self.n_torsion_per_wheelset = nt1
         self.M = np.eye(N)
         self.K = np.diag(self.omega_m ** 2)
         self.creep_coefficient = (creep_damping_coefficient(bogie, track, self.v0) if creep else 0.0)
@@ -222,8 +221,8 @@ class ModalModel:
             if comp not in ("ws1", "ws2"):
                 raise ParameterError("ref", ref, "torsion of ws1 or ws2")
             i = self.torsion_assembly.dof_index(f"ws/{key}")
-            o = self.n_bending + (0 if comp == "ws1" else self._nt1)
-            e[o:o + self._nt1] = self.Phi_t[i]
+            o = self.n_bending + (0 if comp == "ws1" else self.n_torsion_per_wheelset)
+            e[o:o + self.n_torsion_per_wheelset] = self.Phi_t[i]
         else:
             e[:self.n_bending] = self.Phi_b[self.bending_assembly.dof_index(ref)]
         return e
@@ -231,18 +230,18 @@ class ModalModel:
     def _damping(self):
         asm = self.bending_assembly
         Pb, Pt = self.Phi_b, self.Phi_t
-        nb, nt1 = self.n_bending, self._nt1
+        nb, nt1 = self.n_bending, self.n_torsion_per_wheelset
         ws = self.bogie.wheelset
         C = np.zeros((self.N, self.N))
         # discrete dampers and track
         C[:nb, :nb] += Pb.T @ discrete_damping(asm, self.bm.wheelset, self.bogie, self.track_model) @ Pb
         # Voigt bending damping e * int EI V''_a V''_b (axle only, (3.1)_1)
-        md = _ModeData(asm)
+        md = ModeData(asm)
         S = np.array([md.quad(Pb[:, k], m.mode.omega, None)[1]
                       for k, m in enumerate(self.bending_modes)]).T
         C[:nb, :nb] += ws.bending_viscosity * (S.T @ S)
         # torsion: Voigt tau * int GJ Theta'_a Theta'_b and bearing damping D at the boxes
-        mdt = _ModeData(self.torsion_assembly)
+        mdt = ModeData(self.torsion_assembly)
         St = np.array([mdt.quad(Pt[:, k], m.omega, None)[1]
                        for k, m in enumerate(self.torsion_modes)]).T
         Ct = ws.torsion_viscosity * (St.T @ St)
@@ -261,7 +260,7 @@ class ModalModel:
         return 0.5 * (C + C.T)
 
     def _gyroscopic(self):
-        G1 = _gyro(self.bm.bending_assembly(1.0))
+        G1 = gyroscopic_matrix(self.bm.bending_assembly(1.0))
         G = np.zeros((self.N, self.N))
         nb = self.n_bending
         G[:nb, :nb] = self.Omega * (self.Phi_b.T @ G1 @ self.Phi_b)
@@ -291,9 +290,9 @@ class ModalModel:
         ndarray (n_freqs,) or (n_out, n_freqs), complex, m/N
         """
         f = check_freqs(freqs)
-        h = self._combo(force, "force")
+        h = self.combination(force, "force")
         single = isinstance(response, dict)
-        outs = np.array([self._combo(r, "response") for r in ([response] if single else response)])
+        outs = np.array([self.combination(r, "response") for r in ([response] if single else response)])
         X = np.empty((outs.shape[0], f.size), dtype=complex)
         for k, fk in enumerate(f):
             R = np.linalg.solve(self.dynamic_matrix(2 * math.pi * fk), h)
@@ -301,7 +300,7 @@ class ModalModel:
         return X[0] if single else X
 
     def static_residual(self, force, response):
-        """Static flexibility of the bending modes above ``f_max`` (m/N).
+        """Static flexibility of the bending modes above ``basis_f_max`` (m/N).
 
         ``e_out^T D(0)^{-1} e_in`` of the exact assembly minus the modal sum
         ``sum_m E_out,m E_in,m / omega_m^2`` (bending part); added to the modal
@@ -329,7 +328,7 @@ class ModalModel:
         ei, eo = self.Phi_b.T @ fi, self.Phi_b.T @ fo
         return float(full - np.sum(ei * eo / self.omega_m[:nb] ** 2))
 
-    def _combo(self, d, what):
+    def combination(self, d, what):
         if not isinstance(d, dict) or not d:
             raise ParameterError(what, d, "a non-empty dict {dof reference: amplitude}")
         e = np.zeros(self.N)

@@ -6,13 +6,14 @@ from __future__ import annotations
 import numpy as np
 
 from ..bogie import BogieModel
+from ..defaults import PAPER_SPIN
 from .._validation import check_number
 from ..results import ModesResult
 
 __all__ = ["modes_result"]
 
 
-def modes_result(bogie, track, *, Omega=120.8, f_max=250.0, torsion_f_max=1300.0,
+def modes_result(bogie, track, *, Omega=PAPER_SPIN, f_max=250.0, torsion_f_max=1300.0,
                  campbell=None, f_max_campbell=None, bogie_name=None, track_name=None, model=None):
     """Run every natural-vibration analysis of Sec. 3.1 and collect a :class:`ModesResult`.
 

@@ -1,6 +1,6 @@
 """Nonlinear, parametric forced vibration of the modal equations (3.13).
 
-The state is the modal vector ``r`` of :class:`bogietrack.modal.ModalModel`
+The state is the modal vector ``r`` of :class:`bogietrack.analysis.ModalModel`
 (bending of the bogie on the mean vertical track, torsion of both wheelsets),
 measured from the static equilibrium on the mean track.  The terms that the
 linear modal model leaves out are added as generalized forces (3.12) and as
@@ -60,7 +60,7 @@ class Simulation:
 
     Parameters
     ----------
-    modal : bogietrack.modal.ModalModel
+    modal : bogietrack.analysis.ModalModel
         Modal basis and linear matrices (speed, spin and track from it).
     hertz : {"nonlinear", "linear"}
         Unilateral Hertz law, or the linear spring ``k_C`` of the modes.
@@ -71,7 +71,7 @@ class Simulation:
     unbalance : bool
         Static unbalances of the rings.
     roughness : callable, optional
-        ``h(t) -> array (4,)`` (m) per wheel (order of :data:`bogietrack.modal.WHEELS`),
+        ``h(t) -> array (4,)`` (m) per wheel (order of :data:`bogietrack.analysis.WHEELS`),
         e.g. a polygonal wheel or corrugation.
     force : callable, optional
         ``f(t) -> dict {ref: N}`` external loads on physical DOFs.
@@ -97,7 +97,7 @@ class Simulation:
                  unbalance=True, roughness=None, force=None, creep_law="strip",
                  curve_radius=math.inf, cant=0.0):
         if not isinstance(modal, ModalModel):
-            raise ParameterError("modal", type(modal).__name__, "a bogietrack.modal.ModalModel")
+            raise ParameterError("modal", type(modal).__name__, "a bogietrack.analysis.ModalModel")
         for name, val, allowed in (("hertz", hertz, _HERTZ), ("creep", creep, _CREEP),
                                    ("creep_law", creep_law, ("strip", "polach", "she"))):
             if val not in allowed:
@@ -119,8 +119,8 @@ class Simulation:
                                         wheel_transverse_radius=bogie.wheel.transverse_radius,
                                         method=creep_law)
         self.Q0 = Q0 = float(bogie.static_wheel_load)
-        self.delta0 = self.contact._d1 * Q0 ** (2.0 / 3.0)
-        self.k_c = 1.5 * Q0 / self.delta0
+        self.delta0 = self.contact.approach_coefficient * Q0 ** (2.0 / 3.0)
+        self.k_c = float(self.contact.normal(self.delta0)[1])
         # contact rows (4, N)
         row = mm.shape
         self.Eu = np.array([row(f"{w.split('/')[0]}/u@{w.split('/')[1]}") for w in WHEELS])
@@ -222,7 +222,7 @@ class Simulation:
         import scipy.optimize
 
         N, mm = self.N, self.modal
-        rigid = [mm.n_bending, mm.n_bending + mm._nt1]
+        rigid = [mm.n_bending, mm.n_bending + mm.n_torsion_per_wheelset]
         el = np.ones(N, dtype=bool)
         el[rigid] = False
         r = np.zeros(N)
@@ -315,10 +315,10 @@ class Simulation:
         for name in ("ws1", "ws2"):
             for y in sections:
                 e = np.zeros(self.N)
-                o = mm.n_bending + (0 if name == "ws1" else mm._nt1)
+                o = mm.n_bending + (0 if name == "ws1" else mm.n_torsion_per_wheelset)
                 for j, m in enumerate(mm.torsion_modes):
                     T = ws.torsion_shape(m.vector, m.omega, np.array([y]), 1)
-                    gj = ws.members[int(ws._locate(y)[1][0])].GJ
+                    gj = ws.members[int(ws.locate(y)[1][0])].GJ
                     e[o + j] = gj * float(np.real(T[1][0]))
                 rows.append(e)
         self.Etorque = np.array(rows)
@@ -345,7 +345,7 @@ class Simulation:
         xi = vc / self.v0 + self.xi_curve
         Fx = self._creep_force(Q, xi)
         qq = np.maximum(Q, 0.0)
-        lin = self.contact._kx * np.cbrt(qq) ** 2 * np.abs(xi)
+        lin = self.contact.kx * np.cbrt(qq) ** 2 * np.abs(xi)
         slip = np.where(qq > 0, lin / (3.0 * self.contact.mu * np.maximum(qq, 1e-300)), 0.0)
         return {"Q": Q, "delta": dlt, "xi": xi, "Fx": Fx, "slip": slip}
 
@@ -357,8 +357,7 @@ class Simulation:
 
     def _hertz_law(self, dlt):
         if self.hertz == "nonlinear":
-            d = np.maximum(self.delta0 + dlt, 0.0)
-            return self.Q0 * (d / self.delta0) ** 1.5
+            return self.contact.normal_force(self.delta0 + dlt)
         return self.Q0 + self.k_c * dlt
 
     def rhs(self, t, y):
@@ -454,7 +453,7 @@ class Simulation:
 
         Returns
         -------
-        bogietrack.simulation_result.SimulationResult
+        bogietrack.results.SimulationResult
             Always returned; ``success`` is False (with ``message`` giving the time
             and the reason) if the integration stopped early, and the arrays hold
             what was computed up to then.

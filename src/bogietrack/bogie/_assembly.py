@@ -13,8 +13,8 @@ Couples two :class:`bogietrack.wheelset.WheelsetModel` bending components with
   of (3.5)) attached to the four wheel nodes through Hertz springs
   ``k_C`` ((3.4)_5),
 
-all as :class:`bogietrack.eigen.DiscreteAttachment` blocks of one
-:class:`bogietrack.eigen.Assembly`, solved with the exact W-W root search.
+all as :class:`bogietrack.numerics.DiscreteAttachment` blocks of one
+:class:`bogietrack.numerics.Assembly`, solved with the exact W-W root search.
 Also the lateral rigid-body eigenproblem (3.6)_2 (``scipy.linalg.eigh``) and a
 Campbell diagram of the coupled bending problem.
 
@@ -35,12 +35,11 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
-from ..numerics import Assembly, DiscreteAttachment, find_roots
+from ..numerics import Assembly, DiscreteAttachment
 from .._validation import ParameterError, check_number
-from ..numerics import compute_modes
 
 __all__ = ["TrackBlock", "frame_attachment", "suspension_matrix", "track_attachment", "bogie_bending_assembly",
-           "bogie_bending_modes", "bogie_campbell", "lateral_bogie_modes", "FRAME_DOFS"]
+           "lateral_bogie_modes", "FRAME_DOFS"]
 
 FRAME_DOFS = ("z", "x", "roll", "pitch", "yaw")
 
@@ -214,7 +213,7 @@ def bogie_bending_assembly(model, bogie, *, Omega=0.0, track=None, hertz=None,
         Hertz stiffness (required with ``track``).
     components : (comp1, comp2), optional
         Replace the exact components (e.g. by FE components of
-        :mod:`bogietrack.fem` with the same DOF keys, for verification).
+        :mod:`bogietrack.verification` with the same DOF keys, for verification).
 
     Returns
     -------
@@ -227,59 +226,6 @@ def bogie_bending_assembly(model, bogie, *, Omega=0.0, track=None, hertz=None,
             raise ParameterError("hertz", None, "required with a track block")
         att.append(track_attachment(track, hertz))
     return Assembly({"ws1": comps[0], "ws2": comps[1]}, att)
-
-
-def bogie_bending_modes(model, bogie, f_max, *, Omega=0.0, track=None, hertz=None, f_min=None):
-    """Natural frequencies and modes of the coupled bending problem (3.4), (3.5), (3.9).
-
-    Parameters
-    ----------
-    model : WheelsetModel
-    bogie : bogietrack.params.Bogie
-    f_max : float
-        Upper frequency (Hz).
-    Omega : float
-        Spin (rad/s).
-    track : TrackBlock, optional
-    hertz : float or sequence, optional
-        Hertz stiffness per wheel (N/m).
-    f_min : float, optional
-        Lower frequency (Hz).
-
-    Returns
-    -------
-    roots : RootResult
-    modes : list of Mode
-    assembly : Assembly
-    """
-    asm = bogie_bending_assembly(model, bogie, Omega=Omega, track=track, hertz=hertz)
-    roots = find_roots(asm, 2 * math.pi * f_max, None if f_min is None else 2 * math.pi * f_min)
-    return roots, compute_modes(asm, roots), asm
-
-
-def bogie_campbell(model, bogie, f_max, Omegas=np.linspace(0.0, 250.0, 11), *, track=None,
-                   hertz=None, f_min=None):
-    """Campbell diagram of the coupled bending problem for Omega = 0-250 rad/s.
-
-    Parameters
-    ----------
-    model, bogie, f_max, track, hertz, f_min
-        As in :func:`bogie_bending_modes`.
-    Omegas : sequence of float
-        Spin values (rad/s).
-
-    Returns
-    -------
-    list of (Omega, ndarray of Hz, list of whirl labels)
-        Whirl ``"forward"``/``"backward"`` (None at Omega = 0), see
-        :class:`bogietrack.wheelset.Mode`.
-    """
-    out = []
-    for Om in Omegas:
-        r, modes, _ = bogie_bending_modes(model, bogie, f_max, Omega=float(Om), track=track,
-                                          hertz=hertz, f_min=f_min)
-        out.append((float(Om), np.array([m.hz for m in modes]), [m.whirl for m in modes]))
-    return out
 
 
 def lateral_bogie_modes(model, bogie, *, include_boxes=True):

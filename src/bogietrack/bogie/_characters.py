@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["PAPER_HARD_120_8", "PAPER_CHARACTERS", "characterise", "describe", "match_paper_modes"]
+__all__ = ["PAPER_HARD_120_8", "PAPER_CHARACTERS", "characterise", "describe", "match_paper_modes", "phase_align"]
 
 _FRAME = ("z", "x", "roll", "pitch", "yaw")
 
@@ -37,8 +37,19 @@ PAPER_CHARACTERS = (
     ("bending", "first flexural mode of the wheelset axles, frame at rest"),
 )
 
-def _phase_align(x):
-    """Rotate a complex vector so that its real part carries the most energy."""
+def phase_align(x):
+    """Rotate a complex vector so that its real part carries the most energy.
+
+    Parameters
+    ----------
+    x : numpy.ndarray
+        Real or complex mode vector.
+
+    Returns
+    -------
+    numpy.ndarray
+        Real vector: ``Re(x exp(-j arg(sum x^2) / 2))`` (``x`` itself if real).
+    """
     if not np.iscomplexobj(x):
         return x
     z = np.sum(x * x)

@@ -26,7 +26,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import re
 from pathlib import Path
 
 import numpy as np
@@ -34,12 +33,14 @@ from scipy.optimize import least_squares
 
 from ._characters import PAPER_CHARACTERS, PAPER_HARD_120_8, match_paper_modes
 from ._model import BogieModel
+from .._files import atomic_write_text
+from ..defaults import PAPER_SPIN
 from .._validation import ParameterError, check_number
 
 __all__ = ["PARAMETERS", "IDENTIFIED_TAG", "apply_parameters", "paper_mode_frequencies",
-           "identify_bogie", "write_preset", "residual_table"]
+           "identify_bogie", "write_preset", "residual_table", "get_parameter", "set_parameter"]
 
-IDENTIFIED_TAG = "[ID] bogietrack identify-bogie (src/bogietrack/identify_bogie.py)"
+IDENTIFIED_TAG = "[ID] bogietrack identify-bogie (src/bogietrack/bogie/_identify.py)"
 
 #: Identified parameters: (key path, unit, start, low, high, reason for start and bounds).
 PARAMETERS = (
@@ -82,7 +83,20 @@ PARAMETERS = (
 _PRIOR = 1e-3
 
 
-def _get(bogie, path):
+def get_parameter(bogie, path):
+    """Value of one identified parameter of a bogie.
+
+    Parameters
+    ----------
+    bogie : Bogie
+    path : str
+        Dotted field path as in :data:`PARAMETERS` (``"frame.mass"``,
+        ``"wheelset.rings.wheel.mass"`` for every ring of that kind).
+
+    Returns
+    -------
+    float
+    """
     parts = path.split(".")
     if parts[:2] == ["wheelset", "rings"]:
         kind, attr = parts[2], parts[3]
@@ -93,7 +107,21 @@ def _get(bogie, path):
     return float(obj)
 
 
-def _set(bogie, path, value):
+def set_parameter(bogie, path, value):
+    """A copy of the bogie with one parameter changed.
+
+    Parameters
+    ----------
+    bogie : Bogie
+    path : str
+        Dotted field path as in :func:`get_parameter`.
+    value : float
+        New value (SI unit of the field).
+
+    Returns
+    -------
+    Bogie
+    """
     parts = path.split(".")
     if parts[:2] == ["wheelset", "rings"]:
         kind, attr = parts[2], parts[3]
@@ -128,11 +156,11 @@ def apply_parameters(bogie, values):
             raise ParameterError("parameter", k, f"one of {sorted(known)}")
         _, unit, _, lo, hi, _ = known[k]
         check_number(k, v, low=lo, high=hi)
-        bogie = _set(bogie, k, float(v))
+        bogie = set_parameter(bogie, k, float(v))
     return bogie
 
 
-def paper_mode_frequencies(bogie, track, Omega=120.8, f_max=110.0):
+def paper_mode_frequencies(bogie, track, Omega=PAPER_SPIN, f_max=110.0):
     """The computed modes matched to the paper's modes 1-12 by character.
 
     Parameters
@@ -156,7 +184,7 @@ def paper_mode_frequencies(bogie, track, Omega=120.8, f_max=110.0):
 def _residuals(logp, bogie, track, Omega, names, logp0, f_max):
     b = bogie
     for n, lp in zip(names, logp):
-        b = _set(b, n, float(math.exp(lp)))
+        b = set_parameter(b, n, float(math.exp(lp)))
     match = paper_mode_frequencies(b, track, Omega, f_max)
     r = []
     for (k, m), ft in zip(match, PAPER_HARD_120_8):
@@ -164,7 +192,7 @@ def _residuals(logp, bogie, track, Omega, names, logp0, f_max):
     return np.r_[r, _PRIOR * (np.asarray(logp) - logp0)]
 
 
-def identify_bogie(bogie, track, *, Omega=120.8, parameters=None, max_nfev=60, f_max=110.0):
+def identify_bogie(bogie, track, *, Omega=PAPER_SPIN, parameters=None, max_nfev=60, f_max=110.0):
     """Identify the bogie numbers so that the model gives the paper's f1-f12 (Sec. 4.1).
 
     Parameters
@@ -230,14 +258,6 @@ def identify_bogie(bogie, track, *, Omega=120.8, parameters=None, max_nfev=60, f
 
 
 # ----------------------------------------------------------------------------- outputs
-_LINE = re.compile(r'^(?P<key>\w+)\s*=\s*\{\s*value\s*=\s*(?P<val>[^,]+),\s*unit\s*=\s*"(?P<unit>[^"]*)",'
-                   r'\s*source\s*=\s*"(?P<src>[^"]*)"\s*\}(?P<rest>.*)$')
-
-
-def _fmt(v):
-    return repr(float(v)) if abs(v) < 1e16 else f"{v:.6e}"
-
-
 def write_preset(path, result):
     """Rewrite the identified numbers of a bogie TOML file in place (comments kept).
 
@@ -252,35 +272,28 @@ def write_preset(path, result):
     -------
     Path
     """
+    from .. import presets
+
     path = Path(path)
-    lines = path.read_text().splitlines()
-    table, ring_kind = "", None
-    out = []
+    text = path.read_text()
     vals = result["values"]
-    for ln in lines:
-        s = ln.strip()
-        if s.startswith("["):
-            table = s.split("#")[0].strip().strip("[]")
-            ring_kind = None
-            out.append(ln)
-            continue
-        if table == "wheelset.rings" and s.startswith("kind"):
-            ring_kind = s.split("=", 1)[1].strip().strip('"')
-        m = _LINE.match(s)
-        if m:
-            key = m.group("key")
-            full = (f"wheelset.rings.{ring_kind}.{key}" if table == "wheelset.rings"
-                    else f"{table}.{key}" if table else key)
-            if full in vals:
-                lo, hi = result["bounds"][full]
-                src = (f"{IDENTIFIED_TAG}: paper f1-f12, {result['track']} track, "
-                       f"Omega = {result['Omega']} rad/s; start {result['start'][full]:.4g}, "
-                       f"bounds [{lo:.4g}, {hi:.4g}] {m.group('unit')}")
-                ln = (f'{key} = {{ value = {_fmt(vals[full])}, unit = "{m.group("unit")}", '
-                      f'source = "{src}" }}{m.group("rest")}')
-        out.append(ln)
-    path.write_text("\n".join(out) + "\n")
-    return path
+    rings = presets.load("bogie", path).wheelset.rings
+    units = {k: v[1] for k, v in presets.sources("bogie", path).items()}
+    changes = {}
+    for full, value in vals.items():
+        if full.startswith("wheelset.rings."):
+            kind, attr = full.split(".")[2:4]
+            keys = [f"wheelset.rings[{i}].{attr}" for i, r in enumerate(rings) if r.kind == kind]
+        else:
+            keys = [full]
+        lo, hi = result["bounds"][full]
+        unit = units.get(f"bogie.{keys[0]}", "")
+        src = (f"{IDENTIFIED_TAG}: paper f1-f12, {result['track']} track, "
+               f"Omega = {result['Omega']} rad/s; start {result['start'][full]:.4g}, "
+               f"bounds [{lo:.4g}, {hi:.4g}] {unit}")
+        for k in keys:
+            changes[k] = (value, src)
+    return atomic_write_text(path, presets.update_text(text, changes))
 
 
 def residual_table(result):

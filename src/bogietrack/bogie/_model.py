@@ -2,7 +2,7 @@
 
 :class:`BogieModel` couples the two exact wheelset models
 (:class:`bogietrack.wheelset.WheelsetModel`) with the rigid frame, the primary and
-secondary suspensions (:func:`bogietrack.bogie_modes.frame_attachment`) and the
+secondary suspensions (:func:`bogietrack.bogie.frame_attachment`) and the
 mean vertical track of (3.5) (:class:`bogietrack.track.TrackModel`, 12 vertical
 DOFs) through the mean Hertz stiffness ``k_C`` of (3.4)_5
 (:func:`bogietrack.contact.hertz` at the static wheel load).  It solves
@@ -28,7 +28,7 @@ so the close in-phase/anti-phase pairs of Sec. 4.1 are separated exactly and
 their eigenvectors are exactly orthogonal.
 
 Mode characters (Sec. 4.1) are recognised from the eigenvectors by
-:func:`bogietrack.mode_characters.characterise`: kinetic-energy shares of frame, wheelsets and track,
+:func:`bogietrack.bogie.characterise`: kinetic-energy shares of frame, wheelsets and track,
 vertical/horizontal plane share, rigid-body content of each wheelset (bounce,
 roll, longitudinal, yaw) against its bending, the symmetry class, the sense of
 the wheelset motion relative to the frame, and the whirl.
@@ -43,12 +43,12 @@ import numpy as np
 import scipy.linalg
 
 from ._assembly import TrackBlock, bogie_bending_assembly, lateral_bogie_modes
-from ..contact import hertz
+from ..contact import static_hertz
 from ..numerics import Assembly, WWCount, find_roots
 from .._validation import ParameterError, check_number
-from ._characters import PAPER_CHARACTERS, PAPER_HARD_120_8, _phase_align, characterise, describe, match_paper_modes
+from ._characters import phase_align, characterise, describe
 from ..numerics import Mode, finish_vector, mass_gram_schmidt
-from ..numerics._modes import _gyro, _ModeData, _whirl
+from ..numerics import gyroscopic_matrix, ModeData, whirl_sense
 from ..params import Bogie, Track
 from ..track import DOF_NAMES, TrackModel
 from ..wheelset import WheelsetModel
@@ -62,7 +62,7 @@ _CONTACT = ("z3L_1", "z3R_1", "z3L_2", "z3R_2")
 
 # ----------------------------------------------------------------------------- inputs
 def vertical_track_block(track, half_wheelbase=1.25):
-    """Mean vertical track of (3.5) as a :class:`~bogietrack.bogie_modes.TrackBlock`.
+    """Mean vertical track of (3.5) as a :class:`~bogietrack.bogie.TrackBlock`.
 
     Parameters
     ----------
@@ -99,8 +99,7 @@ def hertz_stiffness(bogie, track):
     -------
     float
     """
-    return float(hertz(bogie.static_wheel_load, bogie.wheel.radius, track.rail.head_radius,
-                       track.rail.E, track.rail.nu).stiffness)
+    return float(static_hertz(bogie, track).stiffness)
 
 
 # ----------------------------------------------------------------------------- symmetry
@@ -109,7 +108,7 @@ class SymmetryBlock(WWCount):
 
     ``D_c(omega) = Q^T D(omega) Q`` with ``Q`` the orthonormal basis of the
     eigenspace ``P x = sign x`` of the signed permutation ``P``.  Provides the
-    interface of :func:`bogietrack.eigen.find_roots`.
+    interface of :func:`bogietrack.numerics.find_roots`.
 
     Parameters
     ----------
@@ -124,7 +123,7 @@ class SymmetryBlock(WWCount):
     def __init__(self, assembly, Q, j0_fraction=0.5):
         self.asm, self.Q, self.frac = assembly, Q, j0_fraction
         self._scale = None
-        self._blocks = None
+        self.blocks = None
 
     def dynamic_stiffness(self, omega):
         """``Q^T D(omega) Q``."""
@@ -140,13 +139,13 @@ class SymmetryBlock(WWCount):
         """Null vectors of the class at a root, as full assembly vectors (unit norm)."""
         s = self.scaling()
         D = self.dynamic_stiffness(omega) * s[:, None] * s[None, :]
-        if self._blocks is None:
+        if self.blocks is None:
             import scipy.sparse.csgraph as csg
             pat = (np.abs(self.dynamic_stiffness(1.0)) + np.abs(self.dynamic_stiffness(7.389))) > 0
             nc, lab = csg.connected_components(pat, directed=False)
-            self._blocks = [np.where(lab == c)[0] for c in range(nc)]
+            self.blocks = [np.where(lab == c)[0] for c in range(nc)]
         cand = []
-        for idx in self._blocks:
+        for idx in self.blocks:
             w, V = scipy.linalg.eigh(D[np.ix_(idx, idx)])
             for k in np.argsort(np.abs(w))[:multiplicity]:
                 y = np.zeros(D.shape[0], dtype=V.dtype)
@@ -166,7 +165,7 @@ def _fore_aft_bases(asm):
     partner = np.arange(n)
     sign = np.ones(n)
     n1 = asm.components["ws1"].ndof
-    o1, o2 = asm._offset["ws1"], asm._offset["ws2"]
+    o1, o2 = asm.offsets["ws1"], asm.offsets["ws2"]
     partner[o1:o1 + n1] = np.arange(o2, o2 + n1)
     partner[o2:o2 + n1] = np.arange(o1, o1 + n1)
     for nm, i in pos.items():
@@ -241,7 +240,7 @@ class NaturalMode:
 
 
 def _whirl_or_planar(asm, x, tol=1e-3):
-    """Whirl sense of :func:`bogietrack.modes._whirl`, or ``None`` for a (nearly) planar mode.
+    """Whirl sense of :func:`bogietrack.modes.whirl_sense`, or ``None`` for a (nearly) planar mode.
 
     A mode is planar when ``|sum m Im(U conj W)| < tol sum m (|U|^2 + |W|^2)/2`` over the
     wheelset nodes (orbit ellipses degenerate to lines, e.g. the rigid modes 1-9).
@@ -257,12 +256,12 @@ def _whirl_or_planar(asm, x, tol=1e-3):
         den += 0.5 * float(np.sum(np.abs(U) ** 2 + np.abs(W) ** 2))
     if den == 0.0 or abs(num) < tol * den:
         return None
-    return _whirl(asm, x)
+    return whirl_sense(asm, x)
 
 
 def _modes_from_block(block, asm, roots, md):
     """Mode objects (gamma^2 = 1) for the roots of one symmetry block."""
-    spinning = bool(np.any(_gyro(asm) != 0))
+    spinning = bool(np.any(gyroscopic_matrix(asm) != 0))
     out = []
     om, mult = roots.omega, roots.multiplicity
     i = 0
@@ -295,8 +294,8 @@ def _polish(modes, block, md):
     groups = {}
     for k, m in enumerate(modes):
         nz = np.flatnonzero(np.abs(block.Q.T @ m.vector) > 0)
-        key = next(i for i, b in enumerate(block._blocks) if np.isin(nz, b).all()) \
-            if block._blocks is not None else 0
+        key = next(i for i, b in enumerate(block.blocks) if np.isin(nz, b).all()) \
+            if block.blocks is not None else 0
         groups.setdefault(key, []).append(k)
     out = list(modes)
     for idx in groups.values():
@@ -366,14 +365,14 @@ class BogieModel:
 
     # -- bending
     def bending_assembly(self, Omega=0.0, components=None):
-        """:class:`~bogietrack.eigen.Assembly` of the coupled bending problem (3.4), (3.5).
+        """:class:`~bogietrack.numerics.Assembly` of the coupled bending problem (3.4), (3.5).
 
         Parameters
         ----------
         Omega : float
             Wheelset spin (rad/s).
         components : (comp1, comp2), optional
-            Replacement wheelset components (e.g. FE, :mod:`bogietrack.fem`).
+            Replacement wheelset components (e.g. FE, :mod:`bogietrack.verification`).
 
         Returns
         -------
@@ -432,7 +431,7 @@ class BogieModel:
             the model is set to the assembly used.
         """
         asm, blocks = self.bending_roots(f_max, Omega, f_min)
-        md = _ModeData(asm)
+        md = ModeData(asm)
         out = []
         for label, (blk, roots) in blocks.items():
             ms = _modes_from_block(blk, asm, roots, md)
@@ -459,19 +458,19 @@ class BogieModel:
         Returns
         -------
         dict
-            ``{"omega_rad_s": [...], "f_hz": [[...], ...], "whirl": [[...], ...],
+            ``{"Omega_rad_per_s": [...], "f_hz": [[...], ...], "whirl": [[...], ...],
             "symmetry": [[...], ...]}`` (one list per Omega).
         """
-        res = {"omega_rad_s": [], "f_hz": [], "whirl": [], "symmetry": []}
+        res = {"Omega_rad_per_s": [], "f_hz": [], "whirl": [], "symmetry": []}
         for Om in Omegas:
             asm, blocks = self.bending_roots(f_max, float(Om), f_min)
-            md = _ModeData(asm)
+            md = ModeData(asm)
             row = []
             for label, (blk, roots) in blocks.items():
                 for m in _modes_from_block(blk, asm, roots, md):
                     row.append((m.hz, m.whirl, label))
             row.sort()
-            res["omega_rad_s"].append(float(Om))
+            res["Omega_rad_per_s"].append(float(Om))
             res["f_hz"].append([r[0] for r in row])
             res["whirl"].append([r[1] for r in row])
             res["symmetry"].append([r[2] for r in row])
@@ -560,7 +559,7 @@ class BogieModel:
 
     def lateral_bogie(self):
         """Lateral bogie modes of (3.6)_2 by ``scipy.linalg.eigh`` (see
-        :func:`bogietrack.bogie_modes.lateral_bogie_modes`).
+        :func:`bogietrack.bogie.lateral_bogie_modes`).
 
         Returns
         -------
@@ -666,7 +665,7 @@ def single_wheelset_modes(bogie, f_max=250.0, *, Omega=0.0, free=True, springs=N
     n = len(model.nodes)
     out = []
     for m in modes:
-        x = _phase_align(m.vector)
+        x = phase_align(m.vector)
         u, w = x[0:4 * n:4], x[2:4 * n:4]
         ev, eh = float(np.sum(u ** 2)), float(np.sum(w ** 2))
         vert = ev / (ev + eh)
@@ -690,6 +689,6 @@ def single_wheelset_modes(bogie, f_max=250.0, *, Omega=0.0, free=True, springs=N
         th = m.vector
         sym = "symmetric" if np.linalg.norm(th - th[::-1]) < np.linalg.norm(th + th[::-1]) else "antisymmetric"
         out.append({"f_hz": m.hz, "kind": "torsion", "description": f"{sym} torsion"})
-    return {"support": support, "omega_rad_s": float(Omega), "bending_hz": [m.hz for m in modes],
+    return {"support": support, "Omega_rad_per_s": float(Omega), "bending_hz": [m.hz for m in modes],
             "rigid_body_modes": int(r.count_below), "torsion_hz": [m.hz for m in tmodes],
             "torsion_rigid_body_modes": int(rt.count_below), "modes": out}

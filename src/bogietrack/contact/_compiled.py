@@ -1,11 +1,11 @@
 """Optional compiled kernel of the strip creep law for the few contacts of a bogie.
 
-The closed-form strip law of :mod:`bogietrack.creep` costs about 25 µs for the
+The closed-form strip law of :mod:`bogietrack.contact` costs about 25 µs for the
 four wheels in plain Python floats (numpy's per-call overhead is larger still);
 the time simulation calls it once per right-hand-side evaluation.  With the
 optional extra ``bogietrack[fast]`` (numba) the same formulas are
-compiled (the very functions of :mod:`bogietrack.creep`, ``_strip_contact`` and
-``_strip_point``, so there is one source of the formulas).  Nothing is imported or compiled until the
+compiled (the very functions of :mod:`bogietrack.contact`, ``strip_contact`` and
+``strip_point``, so there is one source of the formulas).  Nothing is imported or compiled until the
 first call of :func:`strip_kernel`; without numba it returns ``None`` and the
 float path is used.  ``BOGIETRACK_NO_NUMBA=1`` disables the kernel.
 """
@@ -23,12 +23,12 @@ def _make():
     import numba
     import numpy as np
 
-    from ._creep import _strip_contact, _strip_point
+    from ._creep import strip_contact, strip_point
 
-    point = numba.njit(_strip_point)
-    # _strip_contact calls _strip_point by its global name; numba resolves globals when
+    point = numba.njit(strip_point)
+    # strip_contact calls strip_point by its global name; numba resolves globals when
     # it compiles, so the compiled copy gets the compiled callee
-    contact = numba.njit(_rebind(_strip_contact, _strip_point=point))
+    contact = numba.njit(_rebind(strip_contact, strip_point=point))
 
     @numba.njit
     def strip_forces(load, xi, eta, phi, rows, consts, out):     # pragma: no cover (compiled)

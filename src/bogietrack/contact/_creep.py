@@ -5,7 +5,7 @@ for a Hertzian contact ellipse of given semi-axes (:mod:`bogietrack.contact`
 computes the ellipse):
 
 * Kalker's linear creep forces and spin moment with the coefficients of
-  :mod:`bogietrack.kalker`;
+  :mod:`bogietrack.contact`;
 * FASTSIM (Kalker's simplified theory, elliptic or parabolic traction bound),
   the reference for the nonlinear range;
 * closed-form laws for time integration: the simplified theory solved in
@@ -13,8 +13,7 @@ computes the ellipse):
   and Shen-Hedrick-Elkins' saturation of the linear resultant; the
   coefficient :math:`\\sigma` of the paper's Sec. 3.
 
-All names are re-exported by :mod:`bogietrack.contact`, which remains the
-public entry point (``bogietrack.contact.fastsim`` etc.).
+The public names are those of :mod:`bogietrack.contact` (``bogietrack.contact.fastsim`` etc.).
 
 Conventions (Kalker): contact-fixed axes, ``x`` in the rolling direction,
 ``y`` lateral; creepages :math:`\\xi, \\eta` (dimensionless) and spin
@@ -38,16 +37,16 @@ __all__ = [
 ]
 
 
-def _nu(name, value):
+def check_poisson(name, value):
     """Poisson's ratio check: [0, 0.5) (incompressible excluded, see docs)."""
     return check_number(name, value, low=0.0, high=0.5, high_open=True)
 
 
-def _arr(x):
+def as_float_array(x):
     return np.asarray(x, dtype=float)
 
 
-def _out(x, scalar):
+def scalar_or_array(x, scalar):
     return float(np.asarray(x).ravel()[0]) if scalar else x
 
 
@@ -58,7 +57,7 @@ def _check_tangential(a, b, load, xi, eta, phi, mu, G, nu):
             check_number("xi", xi), check_number("eta", eta), check_number("phi", phi),
             check_number("mu", mu, low=0.0),
             check_number("G", G, low=0.0, low_open=True),
-            _nu("nu", nu))
+            check_poisson("nu", nu))
 
 
 def linear_creep_forces(a, b, xi, eta, phi, G, nu):
@@ -92,8 +91,8 @@ def linear_creep_forces(a, b, xi, eta, phi, G, nu):
 
 def _linear_parts(a, b, xi, eta, phi, G, nu):
     """Kalker's linear Fx, the lateral forces of eta and of phi separately, and Mz."""
-    c11, c22, c23, c33 = kalker_coefficients(_arr(a) / _arr(b), nu)
-    c2 = _arr(a) * _arr(b)
+    c11, c22, c23, c33 = kalker_coefficients(as_float_array(a) / as_float_array(b), nu)
+    c2 = as_float_array(a) * as_float_array(b)
     c = np.sqrt(c2)
     fx = -G * c2 * c11 * xi
     mz = G * c2 * c * c23 * eta - G * c2 * c2 * c33 * phi
@@ -151,7 +150,7 @@ def fastsim(a, b, load, xi, eta, phi, mu, G, nu, n_grid=(40, 40), bound="ellipti
         raise ParameterError("n_grid", n_grid, "int or pair of ints >= 2")
     nx, ny = int(grid[0]), int(grid[1])
     scalar = all(np.ndim(v) == 0 for v in args)
-    arrs = np.broadcast_arrays(*(_arr(v) for v in args))
+    arrs = np.broadcast_arrays(*(as_float_array(v) for v in args))
     shape = arrs[0].shape
     a, b, q, xi, eta, phi, mu, G, nu = (v.reshape(-1, 1) for v in arrs)
     c11, c22, c23, _ = kalker_coefficients(a / b, nu)
@@ -196,7 +195,7 @@ def fastsim(a, b, load, xi, eta, phi, mu, G, nu, n_grid=(40, 40), bound="ellipti
     fy_t = np.sum(fy * dx * dy, axis=-1)
     mz_t = np.sum((mzx - y * fx) * dx * dy, axis=-1)
     res = tuple(v.reshape(shape) for v in (fx_t, fy_t, mz_t))
-    return tuple(_out(v, scalar) for v in res)
+    return tuple(scalar_or_array(v, scalar) for v in res)
 
 
 def _she_factor(beta):
@@ -211,10 +210,10 @@ def _polach_factor(beta):
 
 
 #: Saturation functions of the resultant laws, sigma = f(beta)/beta.
-_FAST_LAWS = {"she": _she_factor, "polach": _polach_factor}
+FAST_LAWS = {"she": _she_factor, "polach": _polach_factor}
 #: All closed-form laws; "strip" (default) is the strip solution below.
-_CLOSED_LAWS = ("strip", "polach", "she")
-_METHODS = "'strip', 'polach', 'she' or 'fastsim'"
+CLOSED_LAWS = ("strip", "polach", "she")
+METHODS_TEXT = "'strip', 'polach', 'she' or 'fastsim'"
 
 
 # ---------------------------------------------------------------------------
@@ -229,13 +228,13 @@ _N_STRIPS = 4
 _STRIP_Y, _STRIP_W = np.polynomial.legendre.leggauss(_N_STRIPS)
 _STRIP_H = np.sqrt(1.0 - _STRIP_Y ** 2)
 _STRIP_KAPPA = 0.375 * np.pi / float(np.sum(_STRIP_W * _STRIP_H ** 3))
-_STRIP_SW = (6.0 / np.pi / 8.0) * _STRIP_W * _STRIP_H ** 2    # /8: _strip_sums works with 8 Phi
+_STRIP_SW = (6.0 / np.pi / 8.0) * _STRIP_W * _STRIP_H ** 2    # /8: strip_sums works with 8 Phi
 _C = {k: np.array(v) for k, v in (("1", 1.0), ("4", 4.0), ("8/3", 8.0 / 3.0), ("tiny", 1e-12),
                                   ("tiny2", 1e-300), ("1/2", 0.5), ("16", 16.0),
                                   ("-1/16", -1.0 / 16.0))}
 
 
-def _strip_matrix(b_over_a=None):
+def strip_matrix(b_over_a=None):
     """Matrix (3 x strips, k) from the linear forces over mu Q to ``z = [ex; ey; sy]``.
 
     Columns: ``F_x``, ``F_y(eta)``, ``F_y(phi)`` over ``mu Q`` and, without
@@ -257,11 +256,11 @@ def _strip_matrix(b_over_a=None):
     return m
 
 
-def _strip_sums(z, sqrt=np.sqrt, hypot=np.hypot, arccos=np.arccos, exp=np.exp, sin=np.sin,
+def strip_sums(z, sqrt=np.sqrt, hypot=np.hypot, arccos=np.arccos, exp=np.exp, sin=np.sin,
                 cos=np.cos, absolute=np.absolute, one=_C["1"], four=_C["4"], c83=_C["8/3"],
                 tiny=_C["tiny"], tiny2=_C["tiny2"], half=_C["1/2"], p16=_C["16"],
                 m16=_C["-1/16"]):
-    """``(Fx, Fy)/(mu Q)`` of the strip law from ``z`` (see :func:`_strip_matrix`).
+    """``(Fx, Fy)/(mu Q)`` of the strip law from ``z`` (see :func:`strip_matrix`).
 
     Hot path of ``fast_creep_forces(law="strip")`` and ``WheelRailContact``: plain
     array operations, the strips along the first axis of each block of ``z``.
@@ -302,21 +301,21 @@ def _strip_sums(z, sqrt=np.sqrt, hypot=np.hypot, arccos=np.arccos, exp=np.exp, s
     return _STRIP_SW.dot(phx), _STRIP_SW.dot(phy)
 
 
-def _strip_rows(m):
-    """Per-strip scalars ``(rx, rt, ry, rs, w)`` of a 3-column strip matrix, for _strip_point."""
+def strip_rows(m):
+    """Per-strip scalars ``(rx, rt, ry, rs, w)`` of a 3-column strip matrix, for strip_point."""
     n = _N_STRIPS
     return tuple((float(m[i, 0]), float(m[i, 2]), float(m[n + i, 1]), float(m[2 * n + i, 2]),
                   float(_STRIP_SW[i])) for i in range(n))
 
 
-def _strip_point(x1, e1, p1, rows):
-    """:func:`_strip_sums` for one contact in float arithmetic (the same formulas).
+def strip_point(x1, e1, p1, rows):
+    """:func:`strip_sums` for one contact in float arithmetic (the same formulas).
 
     For the few contacts of a bogie the numpy call overhead of the vectorised form
     dominates; ``WheelRailContact`` evaluates them with this (and, with the
     optional extra ``bogietrack[fast]``, with this very function compiled by numba,
-    :mod:`bogietrack.accel`, so it uses only ``math`` and float arithmetic).
-    Inputs: the columns of the strip matrix ``rows`` (:func:`_strip_rows`) act on
+    :mod:`bogietrack.contact`, so it uses only ``math`` and float arithmetic).
+    Inputs: the columns of the strip matrix ``rows`` (:func:`strip_rows`) act on
     ``x1, e1, p1``.
     """
     px = 0.0
@@ -361,13 +360,13 @@ def _strip_point(x1, e1, p1, rows):
     return px, py
 
 
-def _strip_contact(q, x, e, p, rows, lx, ly, ls, mu, ks, km):
+def strip_contact(q, x, e, p, rows, lx, ly, ls, mu, ks, km):
     """Strip-law forces ``(Fx, Fy, Mz, sigma)`` of one contact in float arithmetic.
 
     ``q`` load (N), ``x, e, p`` creepages and spin; ``rows`` from
-    :func:`_strip_rows`; ``lx, ly, ls`` the linear-force factors over ``mu Q`` and
+    :func:`strip_rows`; ``lx, ly, ls`` the linear-force factors over ``mu Q`` and
     ``ks, km`` the spin-moment constants of ``WheelRailContact``.  Shared by the
-    float path and the compiled kernel of :mod:`bogietrack.accel`.
+    float path and the compiled kernel of :mod:`bogietrack.contact`.
     """
     if q < 0.0:
         q = 0.0
@@ -375,7 +374,7 @@ def _strip_contact(q, x, e, p, rows, lx, ly, ls, mu, ks, km):
     iq = 1.0 / (q13 if q13 > 1e-100 else 1e-100)
     x1 = x * iq
     e1 = e * iq
-    px, py = _strip_point(x1, e1, p, rows)
+    px, py = strip_point(x1, e1, p, rows)
     s = (math.hypot(px, py) + 1e-300) / (math.hypot(lx * x1, ly * e1 + ls * p) + 1e-300)
     muq = mu * q
     return muq * px, muq * py, q * (ks * e - (km * q13) * p) * (s if s < 1.0 else 1.0), s
@@ -443,32 +442,32 @@ def fast_creep_forces(a, b, load, xi, eta, phi, mu, G, nu, law="strip"):
     12 / 11 / 10 %.
     """
     args = _check_tangential(a, b, load, xi, eta, phi, mu, G, nu)
-    if law not in _CLOSED_LAWS:
+    if law not in CLOSED_LAWS:
         raise ParameterError("law", law, "'strip', 'polach' or 'she'")
     a, b, q, xi, eta, phi, mu, G, nu = args
     fx, fy_eta, fy_phi, mz = _linear_parts(a, b, xi, eta, phi, G, nu)
     fy = fy_eta + fy_phi
     flin = np.hypot(fx, fy)
-    muq = _arr(mu) * _arr(q)
+    muq = as_float_array(mu) * as_float_array(q)
     scalar = all(np.ndim(v) == 0 for v in args)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         beta = np.where(muq > 0, flin / np.where(muq > 0, muq, 1.0),
                         np.where(flin > 0, np.inf, 0.0))
         if law != "strip":
-            sig = _FAST_LAWS[law](beta)
+            sig = FAST_LAWS[law](beta)
             out = (fx * sig, fy * sig, mz * sig, sig, beta / 3.0)
-            return tuple(_out(np.asarray(v), scalar) for v in out)
+            return tuple(scalar_or_array(np.asarray(v), scalar) for v in out)
         inv = np.where(muq > 0, 1.0 / np.where(muq > 0, muq, 1.0), 0.0)
-        cols = np.broadcast_arrays(fx * inv, fy_eta * inv, fy_phi * inv, _arr(b) / _arr(a))
+        cols = np.broadcast_arrays(fx * inv, fy_eta * inv, fy_phi * inv, as_float_array(b) / as_float_array(a))
         shape = cols[0].shape
         cols = [np.ravel(v) for v in cols]
         cols[3] = cols[3] * cols[2]
-        px, py = _strip_sums(_strip_matrix().dot(cols))
+        px, py = strip_sums(strip_matrix().dot(cols))
         fxs, fys = muq * px.reshape(shape), muq * py.reshape(shape)
         sig = np.where(flin > 0, np.hypot(fxs, fys) / np.where(flin > 0, flin, 1.0), 1.0)
         sig = np.where(muq > 0, sig, 0.0)
     out = (fxs, fys, mz * np.minimum(sig, 1.0), sig, beta / 3.0)
-    return tuple(_out(np.asarray(v), scalar) for v in out)
+    return tuple(scalar_or_array(np.asarray(v), scalar) for v in out)
 
 
 def creep_forces(a, b, load, xi, eta, phi, mu, G, nu, method="strip", n_grid=(40, 40)):
@@ -488,11 +487,11 @@ def creep_forces(a, b, load, xi, eta, phi, mu, G, nu, method="strip", n_grid=(40
     -------
     Fx, Fy, Mz : numpy.ndarray or float
     """
-    if method in _CLOSED_LAWS:
+    if method in CLOSED_LAWS:
         return fast_creep_forces(a, b, load, xi, eta, phi, mu, G, nu, law=method)[:3]
     if method == "fastsim":
         return fastsim(a, b, load, xi, eta, phi, mu, G, nu, n_grid=n_grid)
-    raise ParameterError("method", method, _METHODS)
+    raise ParameterError("method", method, METHODS_TEXT)
 
 
 def saturation_coefficient(a, b, load, xi, eta, phi, mu, G, nu, method="strip", n_grid=(40, 40)):
@@ -517,12 +516,12 @@ def saturation_coefficient(a, b, load, xi, eta, phi, mu, G, nu, method="strip", 
         FASTSIM by its discretisation error, 3e-4 on 40 x 40) and
         :math:`s = |F_{lin}|/(3\\mu Q)`, the slip relative to full slip (= 1).
     """
-    if method in _CLOSED_LAWS:
+    if method in CLOSED_LAWS:
         return fast_creep_forces(a, b, load, xi, eta, phi, mu, G, nu, law=method)[3:]
     if method != "fastsim":
-        raise ParameterError("method", method, _METHODS)
+        raise ParameterError("method", method, METHODS_TEXT)
     fx, fy, _ = fastsim(a, b, load, xi, eta, phi, mu, G, nu, n_grid=n_grid)
     slip = fast_creep_forces(a, b, load, xi, eta, phi, mu, G, nu)[4]
     flin = np.hypot(*linear_creep_forces(a, b, xi, eta, phi, G, nu)[:2])
     sig = np.where(flin > 0, np.hypot(fx, fy) / np.maximum(flin, 1e-300), 1.0)
-    return _out(sig, np.ndim(sig) == 0), slip
+    return scalar_or_array(sig, np.ndim(sig) == 0), slip

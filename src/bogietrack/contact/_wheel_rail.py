@@ -11,10 +11,9 @@ Implements the contact interface of the paper (Szolc, Sec. 2 and Sec. 3):
 * :class:`WheelRailContact`, geometry and material fixed, for time integration.
 
 The tangential contact (Kalker's linear creep forces, FASTSIM, the fast
-saturation laws and the coefficient :math:`\\sigma` of Sec. 3) lives in
-:mod:`bogietrack.creep`, Kalker's coefficients in :mod:`bogietrack.kalker`;
-both are re-exported here, so ``bogietrack.contact`` is the one public entry
-point (``contact.fastsim``, ``contact.fast_creep_forces``,
+saturation laws and the coefficient :math:`\\sigma` of Sec. 3) and Kalker's
+coefficients live in sibling modules; ``bogietrack.contact`` is the one public
+entry point (``contact.fastsim``, ``contact.fast_creep_forces``,
 ``contact.kalker_coefficients``, ...).
 
 Conventions (Kalker): contact-fixed axes, ``x`` in the rolling direction,
@@ -32,12 +31,12 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.special import ellipe, ellipk
 
-from ._creep import _CLOSED_LAWS, _FAST_LAWS, _METHODS, _arr, _nu, _out, _strip_matrix, _strip_contact, _strip_rows, _strip_sums, creep_forces, fast_creep_forces, fastsim, linear_creep_forces, saturation_coefficient
+from ._creep import CLOSED_LAWS, FAST_LAWS, METHODS_TEXT, as_float_array, check_poisson, scalar_or_array, strip_matrix, strip_contact, strip_rows, strip_sums, creep_forces, fast_creep_forces, fastsim, linear_creep_forces, saturation_coefficient
 from .._validation import ParameterError, check_number
 from ._kalker import kalker_coefficients
 
 __all__ = [
-    "HertzContact", "hertz", "hertz_normal_force", "kalker_coefficients",
+    "HertzContact", "hertz", "hertz_normal_force", "unilateral_hertz", "static_hertz", "kalker_coefficients",
     "linear_creep_forces", "fastsim", "fast_creep_forces", "creep_forces",
     "saturation_coefficient", "flange_slope", "lateral_contact_stiffness",
     "contact_angle", "paper_constants", "paper_contact_functions",
@@ -132,14 +131,14 @@ def _check_geometry(wheel_radius, rail_radius, E, nu, wheel_transverse_radius):
     r0 = check_number("wheel_radius", wheel_radius, low=0.0, low_open=True)
     rr = check_number("rail_radius", rail_radius, low=0.0, low_open=True)
     e = check_number("E", E, low=0.0, low_open=True)
-    n = _nu("nu", nu)
+    n = check_poisson("nu", nu)
     rw = check_number("wheel_transverse_radius", wheel_transverse_radius, allow_inf=True)
-    rw_a = _arr(rw)
+    rw_a = as_float_array(rw)
     if np.any(rw_a == 0.0):
         raise ParameterError("wheel_transverse_radius", 0.0,
                              "must be nonzero (inf for a conical tread, < 0 if concave)")
     with np.errstate(divide="ignore"):
-        lat = 1.0 / _arr(rr) + 1.0 / rw_a
+        lat = 1.0 / as_float_array(rr) + 1.0 / rw_a
     if np.any(lat <= 0.0):
         raise ParameterError("wheel_transverse_radius", rw,
                              "concave wheel radius must exceed the rail radius in magnitude")
@@ -185,7 +184,7 @@ def hertz(load, wheel_radius, rail_radius, E, nu, wheel_transverse_radius=np.inf
     """
     q = check_number("load", load, low=0.0)
     r0, rr, e, n, rw = _check_geometry(wheel_radius, rail_radius, E, nu, wheel_transverse_radius)
-    q, r0, rr, e, n, rw = np.broadcast_arrays(*(_arr(v) for v in (q, r0, rr, e, n, rw)))
+    q, r0, rr, e, n, rw = np.broadcast_arrays(*(as_float_array(v) for v in (q, r0, rr, e, n, rw)))
     a1, b1, d1, _, rho = _hertz_unit(r0, rr, e, n, rw)
     q13 = np.cbrt(q)
     a, b = a1 * q13, b1 * q13
@@ -221,12 +220,59 @@ def hertz_normal_force(approach, wheel_radius, rail_radius, E, nu,
     d = check_number("approach", approach)
     r0, rr, e, n, rw = _check_geometry(wheel_radius, rail_radius, E, nu, wheel_transverse_radius)
     scalar = all(np.ndim(v) == 0 for v in (d, r0, rr, e, n, rw))
-    d, r0, rr, e, n, rw = np.broadcast_arrays(*(_arr(v) for v in (d, r0, rr, e, n, rw)))
+    d, r0, rr, e, n, rw = np.broadcast_arrays(*(as_float_array(v) for v in (d, r0, rr, e, n, rw)))
     _, _, d1, _, _ = _hertz_unit(r0, rr, e, n, rw)
-    dp = np.maximum(d, 0.0)
-    q = (dp / d1) ** 1.5
-    k = 1.5 * np.sqrt(dp) / d1 ** 1.5
-    return _out(q, scalar), _out(k, scalar)
+    q, k = unilateral_hertz(d, d1)
+    return scalar_or_array(q, scalar), scalar_or_array(k, scalar)
+
+
+def unilateral_hertz(approach, approach_coefficient, stiffness=True):
+    """The unilateral Hertz law, the one implementation every part uses.
+
+    Parameters
+    ----------
+    approach : float or numpy.ndarray
+        Mutual compression :math:`\\delta` (m); ``<= 0`` is separation.
+    approach_coefficient : float or numpy.ndarray
+        :math:`\\delta_1` (m N^(-2/3)) of :func:`hertz`: :math:`\\delta = \\delta_1 Q^{2/3}`.
+    stiffness : bool
+        Also return :math:`k_C = dQ/d\\delta`.
+
+    Returns
+    -------
+    Q : numpy.ndarray or float
+        :math:`Q = (\\delta^+/\\delta_1)^{3/2}` (N), 0 on separation.
+    k_C : numpy.ndarray or float
+        Only with ``stiffness``: :math:`\\tfrac32 \\sqrt{\\delta^+}/\\delta_1^{3/2}` (N/m).
+    """
+    dp = np.maximum(approach, 0.0)
+    q = (dp / approach_coefficient) ** 1.5
+    if not stiffness:
+        return q
+    return q, 1.5 * np.sqrt(dp) / approach_coefficient ** 1.5
+
+
+def static_hertz(bogie, track, load=None):
+    """Hertz contact of a wheel of ``bogie`` on the rail of ``track`` at the static wheel load.
+
+    Parameters
+    ----------
+    bogie : Bogie
+        Supplies the rolling radius, the tread's transverse radius and the
+        static wheel load.
+    track : Track
+        Supplies the rail head radius and the rail material (E, nu).
+    load : float, optional
+        Normal load (N) instead of ``bogie.static_wheel_load``.
+
+    Returns
+    -------
+    HertzContact
+        Its ``stiffness`` is the mean Hertz stiffness :math:`\\hat k_C` of (3.5).
+    """
+    q = bogie.static_wheel_load if load is None else load
+    return hertz(q, bogie.wheel.radius, track.rail.head_radius, track.rail.E, track.rail.nu,
+                 bogie.wheel.transverse_radius)
 
 
 # ---------------------------------------------------------------------------
@@ -262,7 +308,7 @@ def flange_slope(dy, dy0, cone_angle, a_p, b_p):
     d = check_number("cone_angle", cone_angle, low=0.0, high=np.pi / 2, high_open=True)
     ap = check_number("a_p", a_p, low=0.0, low_open=True)
     bp = check_number("b_p", b_p, low=0.0, low_open=True)
-    u = _arr(dy) - _arr(dy0)
+    u = as_float_array(dy) - as_float_array(dy0)
     if np.any(u + np.minimum(ap, bp) <= 0.0):
         raise ParameterError("dy", dy, "dy - dy0 > -min(a_p, b_p) (pole of eq. (2.3))")
     return d * ap * bp / ((u + ap) * (u + bp))
@@ -287,9 +333,9 @@ def lateral_contact_stiffness(normal_stiffness, dy, dy0, cone_angle, a_p, b_p):
     """
     kc = check_number("normal_stiffness", normal_stiffness, low=0.0)
     alpha = flange_slope(dy, dy0, cone_angle, a_p, b_p)
-    active = np.abs(_arr(dy)) >= np.abs(_arr(dy0))
+    active = np.abs(as_float_array(dy)) >= np.abs(as_float_array(dy0))
     ka = np.where(active, kc * np.sin(np.arctan(alpha - np.tan(cone_angle))), 0.0)
-    return _out(ka, np.ndim(ka) == 0)
+    return scalar_or_array(ka, np.ndim(ka) == 0)
 
 
 def contact_angle(dy, dy0, cone_angle, a_p, b_p):
@@ -309,9 +355,9 @@ def contact_angle(dy, dy0, cone_angle, a_p, b_p):
         an interpretation (docs/contact.md).
     """
     alpha = flange_slope(dy, dy0, cone_angle, a_p, b_p)
-    active = np.abs(_arr(dy)) >= np.abs(_arr(dy0))
+    active = np.abs(as_float_array(dy)) >= np.abs(as_float_array(dy0))
     out = np.where(active, np.arctan(alpha), cone_angle)
-    return _out(out, np.ndim(out) == 0)
+    return scalar_or_array(out, np.ndim(out) == 0)
 
 
 # ---------------------------------------------------------------------------
@@ -339,8 +385,8 @@ def paper_constants(wheel_radius, rail_radius, E, nu):
         ``a_over_b``.
     """
     h = hertz(1.0, wheel_radius, rail_radius, E, nu)
-    curv = 1.0 / _arr(rail_radius) + 1.0 / _arr(wheel_radius)     # A + B of the paper
-    base = 3.0 * (1.0 - _arr(nu) ** 2) / (_arr(E) * curv)
+    curv = 1.0 / as_float_array(rail_radius) + 1.0 / as_float_array(wheel_radius)     # A + B of the paper
+    base = 3.0 * (1.0 - as_float_array(nu) ** 2) / (as_float_array(E) * curv)
     mn = h.m * h.n
     return {"K1": mn * base ** (2.0 / 3.0), "K2": mn ** 1.5 * base,
             "K3": mn ** 2 * base ** (4.0 / 3.0), "m": h.m, "n": h.n, "a_over_b": h.a_over_b}
@@ -401,24 +447,24 @@ def paper_contact_functions(load, long_velocity, dy, dy_rate, *, v0, zeta, wheel
     vx = check_number("long_velocity", long_velocity)
     dyr = check_number("dy_rate", dy_rate)
     v0 = check_number("v0", v0, low=0.0, low_open=True)
-    if np.any(~np.isin(_arr(zeta), (-1.0, 1.0))):
+    if np.any(~np.isin(as_float_array(zeta), (-1.0, 1.0))):
         raise ParameterError("zeta", zeta, "-1 (left wheel) or +1 (right wheel)")
     r0, rr, e, n_, _ = _check_geometry(wheel_radius, rail_radius, E, nu, np.inf)
     mu = check_number("mu", mu, low=0.0)
     sp = check_number("rail_spacing", rail_spacing, low=0.0, low_open=True)
     rc = check_number("curve_radius", curve_radius, allow_inf=True)
-    if np.any(_arr(rc) == 0.0):
+    if np.any(as_float_array(rc) == 0.0):
         raise ParameterError("curve_radius", rc, "nonzero (inf for straight track)")
     if f22_imag not in ("corrected", "printed"):
         raise ParameterError("f22_imag", f22_imag, "'corrected' or 'printed'")
-    g = (_arr(e) / (2.0 * (1.0 + _arr(n_))) if G is None
+    g = (as_float_array(e) / (2.0 * (1.0 + as_float_array(n_))) if G is None
          else check_number("G", G, low=0.0, low_open=True))
-    zeta = _arr(zeta)
+    zeta = as_float_array(zeta)
     delta_p = contact_angle(dy, dy0, cone_angle, a_p, b_p)
-    nu_x = _arr(vx) / v0 + zeta * sp / (2.0 * _arr(rc))
-    nu_y = _arr(dyr) / v0
-    nu_0z = -_arr(delta_p) * zeta / r0
-    qp = np.maximum(_arr(q), 0.0)
+    nu_x = as_float_array(vx) / v0 + zeta * sp / (2.0 * as_float_array(rc))
+    nu_y = as_float_array(dyr) / v0
+    nu_0z = -as_float_array(delta_p) * zeta / r0
+    qp = np.maximum(as_float_array(q), 0.0)
     h = hertz(qp, r0, rr, e, n_)
     kc = paper_constants(r0, rr, e, n_)
     c11, c22, c23, c33 = kalker_coefficients(h.a_over_b, n_)
@@ -430,15 +476,15 @@ def paper_contact_functions(load, long_velocity, dy, dy_rate, *, v0, zeta, wheel
     slip = np.where(on, slip, 0.0)
     q23 = qp ** (2.0 / 3.0)
     f11 = sig * g * c11 * kc["K1"] * q23 / v0
-    f10 = zeta * sig * g * c11 * sp / (2.0 * _arr(rc)) * kc["K1"] * q23
+    f10 = zeta * sig * g * c11 * sp / (2.0 * as_float_array(rc)) * kc["K1"] * q23
     ka = lateral_contact_stiffness(h.stiffness, dy, dy0, cone_angle, a_p, b_p)
     if f22_imag == "printed":
         imag = g * c22 * kc["K1"] * qp
     else:
         imag = g * c23 * kc["K2"] * qp
-    f22 = sig * (g * c22 * kc["K1"] * r0 * q23 + 1j * imag) * _arr(dyr) / v0 \
-        + r0 * _arr(ka) * (_arr(dy) - _arr(dy0))
-    f23 = -zeta * sig * _arr(delta_p) * (g * c23 * kc["K2"] * qp
+    f22 = sig * (g * c22 * kc["K1"] * r0 * q23 + 1j * imag) * as_float_array(dyr) / v0 \
+        + r0 * as_float_array(ka) * (as_float_array(dy) - as_float_array(dy0))
+    f23 = -zeta * sig * as_float_array(delta_p) * (g * c23 * kc["K2"] * qp
                                          - 1j * g * c33 * kc["K3"] * qp ** (4.0 / 3.0) / r0)
     return {"F10": f10, "F11": f11, "F22": f22, "F23": f23, "sigma": sig, "slip": slip,
             "nu_x": nu_x, "nu_y": nu_y, "nu_0z": nu_0z, "k_A": ka}
@@ -480,39 +526,42 @@ class WheelRailContact:
                 raise ParameterError(name, v, "a scalar (one geometry per object)")
         self.mu = check_number("mu", mu, low=0.0)
         self.G = e / (2.0 * (1.0 + n)) if G is None else check_number("G", G, low=0.0, low_open=True)
-        if method not in _CLOSED_LAWS + ("fastsim",):
-            raise ParameterError("method", method, _METHODS)
+        if method not in CLOSED_LAWS + ("fastsim",):
+            raise ParameterError("method", method, METHODS_TEXT)
         self.method, self.n_grid, self.nu = method, n_grid, n
-        a1, b1, d1, _, _ = _hertz_unit(_arr(r0), _arr(rr), _arr(e), _arr(n), _arr(rw))
-        self._a1, self._b1, self._d1 = float(a1), float(b1), float(d1)
-        self.a_over_b = self._a1 / self._b1
+        a1, b1, d1, _, _ = _hertz_unit(as_float_array(r0), as_float_array(rr), as_float_array(e), as_float_array(n), as_float_array(rw))
+        self.a_coefficient, self.b_coefficient, self.approach_coefficient = float(a1), float(b1), float(d1)
+        self.a_over_b = self.a_coefficient / self.b_coefficient
         self.C11, self.C22, self.C23, self.C33 = kalker_coefficients(self.a_over_b, n)
-        c1 = self._a1 * self._b1                  # ab = c1 Q^(2/3)
-        self._kx = self.G * c1 * self.C11         # Fx = -kx Q^(2/3) xi
-        self._ky = self.G * c1 * self.C22
-        self._ks = self.G * c1 ** 1.5 * self.C23  # times Q
+        c1 = self.a_coefficient * self.b_coefficient                  # ab = c1 Q^(2/3)
+        self.kx = self.G * c1 * self.C11         # Fx = -kx Q^(2/3) xi
+        self.ky = self.G * c1 * self.C22
+        self.ks = self.G * c1 ** 1.5 * self.C23  # times Q
         self._km = self.G * c1 ** 2 * self.C33    # times Q^(4/3)
         # strip law: the linear forces over mu Q are -(k/mu) (xi, eta)/Q^(1/3) and -(ks/mu) phi
         mu_ = max(self.mu, 1e-300)
-        lx, ly, ls = -self._kx / mu_, -self._ky / mu_, -self._ks / mu_
-        self._strip_m = _strip_matrix(1.0 / self.a_over_b) * np.array([lx, ly, ls])
-        self._strip_r = _strip_rows(self._strip_m)
-        self._strip_f = (lx, ly, ls, self.mu, self._ks, self._km)
-        self._kernel = False                      # looked up on first use (bogietrack.accel)
-        self._k = tuple(np.array(v) for v in (lx, ly, ls, self.mu, self._ks, self._km, 1.0,
+        lx, ly, ls = -self.kx / mu_, -self.ky / mu_, -self.ks / mu_
+        self._strip_m = strip_matrix(1.0 / self.a_over_b) * np.array([lx, ly, ls])
+        self._strip_r = strip_rows(self._strip_m)
+        self._strip_f = (lx, ly, ls, self.mu, self.ks, self._km)
+        self.kernel = False                      # looked up on first use (bogietrack.contact)
+        self._k = tuple(np.array(v) for v in (lx, ly, ls, self.mu, self.ks, self._km, 1.0,
                                                1e-100, 1e-300))
 
     def normal(self, approach):
         """Unilateral Hertz law: ``(Q, k_C)``, both 0 for ``approach <= 0`` (separation)."""
-        d = np.maximum(approach, 0.0)
-        if not np.isfinite(np.sum(d)):
+        if not np.isfinite(np.sum(approach)):
             check_number("approach", approach)
-        return (d / self._d1) ** 1.5, 1.5 * np.sqrt(d) / self._d1 ** 1.5
+        return unilateral_hertz(approach, self.approach_coefficient)
+
+    def normal_force(self, approach):
+        """Unilateral Hertz law, the force only: ``Q`` (N), 0 for ``approach <= 0``."""
+        return unilateral_hertz(approach, self.approach_coefficient, stiffness=False)
 
     def semi_axes(self, load):
         """Semi-axes ``(a, b)`` (m) for load ``Q`` (N); 0 for ``Q <= 0``."""
         q13 = np.cbrt(np.maximum(check_number("load", load), 0.0))
-        return self._a1 * q13, self._b1 * q13
+        return self.a_coefficient * q13, self.b_coefficient * q13
 
     def creep_forces(self, load, xi, eta, phi):
         """Saturated creep forces ``(Fx, Fy, Mz, sigma)`` (vectorised); zero forces if ``Q <= 0``.
@@ -521,25 +570,25 @@ class WheelRailContact:
         :class:`ParameterError` naming the argument.  With the ``"strip"`` law, up
         to 8 contacts given as 1-D arrays of equal length (the bogie's wheels) are
         evaluated in float arithmetic, where numpy's per-call overhead would
-        dominate, or by the compiled kernel of :mod:`bogietrack.accel` when the
+        dominate, or by the compiled kernel of :mod:`bogietrack.contact` when the
         optional extra ``bogietrack[fast]`` (numba) is installed; same formulas
         and numbers as the vectorised form.
         """
         if (self.method == "strip" and self.mu > 0.0 and type(load) is type(xi) is type(eta)
                 is type(phi) is np.ndarray and load.ndim == 1
                 and load.shape == xi.shape == eta.shape == phi.shape and load.size <= 8):
-            if self._kernel is False:
+            if self.kernel is False:
                 from ._compiled import strip_kernel
 
-                self._kernel = strip_kernel()
-            if self._kernel is not None and load.dtype == xi.dtype == eta.dtype == phi.dtype \
+                self.kernel = strip_kernel()
+            if self.kernel is not None and load.dtype == xi.dtype == eta.dtype == phi.dtype \
                     == np.float64:
-                o = self._kernel(load, xi, eta, phi, self._strip_r, self._strip_f,
+                o = self.kernel(load, xi, eta, phi, self._strip_r, self._strip_f,
                                  np.empty((4, load.size)))
                 if math.isfinite(o.sum()):
                     return o[0], o[1], o[2], o[3]
             else:
-                out = self._strip_few(load, xi, eta, phi)
+                out = self.strip_few(load, xi, eta, phi)
                 if out is not None:
                     return out
         q = np.maximum(load, 0.0)
@@ -551,16 +600,16 @@ class WheelRailContact:
                 check_number(name, v)
             return 0.0 * fx, 0.0 * fy, 0.0 * mz, 0.0 * fx
         if self.method == "strip":
-            return self._strip(q, xi, eta, phi, load)
+            return self.strip_vectorised(q, xi, eta, phi, load)
         fx, fy, mz = self._linear(q, xi, eta, phi)
         beta = np.sqrt(fx * fx + fy * fy) / np.maximum(self.mu * q, 1e-300)
-        sig = _FAST_LAWS[self.method](beta)
+        sig = FAST_LAWS[self.method](beta)
         if not np.isfinite(np.sum(sig)):
             for name, v in (("load", load), ("xi", xi), ("eta", eta), ("phi", phi)):
                 check_number(name, v)
         return fx * sig, fy * sig, mz * sig, sig
 
-    def _strip(self, q, xi, eta, phi, load, cbrt=np.cbrt, hypot=np.hypot, maximum=np.maximum,
+    def strip_vectorised(self, q, xi, eta, phi, load, cbrt=np.cbrt, hypot=np.hypot, maximum=np.maximum,
                minimum=np.minimum):
         lx, ly, ls, mu, ks, km, one, tiny, tiny2 = self._k
         q13 = cbrt(q)
@@ -572,7 +621,7 @@ class WheelRailContact:
         else:
             x1, e1, p1 = np.broadcast_arrays(x1, e1, phi)
             z = self._strip_m.dot([x1, e1, p1])
-        px, py = _strip_sums(z)
+        px, py = strip_sums(z)
         muq = mu * q
         sig = (hypot(px, py) + tiny2) / (hypot(lx * x1, ly * e1 + ls * phi) + tiny2)
         if not math.isfinite((sig + muq).sum()):
@@ -581,7 +630,7 @@ class WheelRailContact:
         mz = q * (ks * eta - (km * q13) * phi)
         return muq * px, muq * py, mz * minimum(sig, one), sig
 
-    def _strip_few(self, load, xi, eta, phi):
+    def strip_few(self, load, xi, eta, phi):
         """The strip law for a few contacts (1-D arrays, <= 8) in float arithmetic."""
         args = (self._strip_r,) + self._strip_f
         out = []
@@ -589,7 +638,7 @@ class WheelRailContact:
             for q, x, e, p in zip(load.tolist(), xi.tolist(), eta.tolist(), phi.tolist()):
                 if q != q:                       # NaN load: the vectorised path names it
                     return None
-                out.append(_strip_contact(q, x, e, p, *args))
+                out.append(strip_contact(q, x, e, p, *args))
         except (ValueError, OverflowError):      # inf input: same as above
             return None
         o = np.array(out).T
@@ -609,7 +658,7 @@ class WheelRailContact:
     def _linear(self, q, xi, eta, phi):
         q13 = np.cbrt(q)
         q23 = q13 * q13
-        fx = -self._kx * q23 * xi
-        fy = -self._ky * q23 * eta - self._ks * q * phi
-        mz = self._ks * q * eta - self._km * q23 * q23 * phi
+        fx = -self.kx * q23 * xi
+        fy = -self.ky * q23 * eta - self.ks * q * phi
+        mz = self.ks * q * eta - self._km * q23 * q23 * phi
         return fx, fy, mz

@@ -3,8 +3,8 @@ characteristic determinant (3.9), the Wittrick-Williams root count, eigenvectors
 from null vectors with the orthogonality of Sec. 3.2, and resonance peaks.
 """
 
-from ._assembly import negative_count, DiscreteAttachment, Assembly, find_roots, RootResult, WWCount
-from ._modes import Mode, compute_modes, modal_matrices, gyroscopic_orthogonality, mass_gram_schmidt, finish_vector
-from ._peaks import find_peaks_resonances, peak_prominence, PROMINENCE_RATIO
+from ._assembly import negative_count, WWCount, DiscreteAttachment, Assembly, find_roots, RootResult
+from ._modes import Mode, compute_modes, modal_matrices, gyroscopic_orthogonality, mass_gram_schmidt, finish_vector, ModeData, gyroscopic_matrix, whirl_sense
+from ._peaks import find_peaks_resonances, peak_prominence, peak_indices, PROMINENCE_RATIO
 
-__all__ = ['negative_count', 'DiscreteAttachment', 'Assembly', 'find_roots', 'RootResult', 'WWCount', 'Mode', 'compute_modes', 'modal_matrices', 'gyroscopic_orthogonality', 'mass_gram_schmidt', 'finish_vector', 'find_peaks_resonances', 'peak_prominence', 'PROMINENCE_RATIO']
+__all__ = ['negative_count', 'WWCount', 'DiscreteAttachment', 'Assembly', 'find_roots', 'RootResult', 'Mode', 'compute_modes', 'modal_matrices', 'gyroscopic_orthogonality', 'mass_gram_schmidt', 'finish_vector', 'ModeData', 'gyroscopic_matrix', 'whirl_sense', 'find_peaks_resonances', 'peak_prominence', 'peak_indices', 'PROMINENCE_RATIO']

@@ -39,7 +39,7 @@ import scipy.optimize
 from .._validation import ParameterError, check_number
 
 __all__ = [
-    "negative_count", "DiscreteAttachment", "Assembly", "find_roots", "RootResult",
+    "negative_count", "WWCount", "DiscreteAttachment", "Assembly", "find_roots", "RootResult",
 ]
 
 # ----------------------------------------------------------------------------- inertia
@@ -175,7 +175,7 @@ class Assembly(WWCount):
 
     * ``dynamic_stiffness(omega)`` and ``clamped_count(omega)`` (exact
       dynamic-stiffness components, e.g. ``WheelsetModel.bending(Omega)``), or
-    * ``matrices() -> (K, M, G)`` (finite-element components, :mod:`bogietrack.fem`).
+    * ``matrices() -> (K, M, G)`` (finite-element components, :mod:`bogietrack.verification`).
 
     Global DOF order: components in insertion order, then the extra DOFs of the
     attachments in insertion order.
@@ -190,12 +190,12 @@ class Assembly(WWCount):
     def __init__(self, components, attachments=()):
         self.components = dict(components)
         self.attachments = list(attachments)
-        self._offset = {}
+        self.offsets = {}
         n = 0
         for name, c in self.components.items():
             if "/" in name:
                 raise ParameterError("component name", name, "must not contain '/'")
-            self._offset[name] = n
+            self.offsets[name] = n
             n += c.ndof
         self._extra = {}
         for a in self.attachments:
@@ -206,7 +206,7 @@ class Assembly(WWCount):
                 self._extra[key] = n
                 n += 1
         self.ndof = n
-        self._att_idx = [np.array([self.dof_index(r) for r in a.dofs] +
+        self.attachment_indices = [np.array([self.dof_index(r) for r in a.dofs] +
                                   [self._extra[f"{a.name}/{e}"] for e in a.extra], dtype=int)
                          for a in self.attachments]
         self._scale = None
@@ -222,7 +222,7 @@ class Assembly(WWCount):
             raise ParameterError("dof reference", ref, "must be 'component/key'") from None
         if comp not in self.components:
             raise ParameterError("dof reference", ref, f"unknown component {comp!r}")
-        return self._offset[comp] + self.components[comp].dof_index(key)
+        return self.offsets[comp] + self.components[comp].dof_index(key)
 
     @property
     def dof_names(self):
@@ -235,7 +235,7 @@ class Assembly(WWCount):
 
     def component_slice(self, name):
         """Slice of the global vector belonging to one component."""
-        o = self._offset[name]
+        o = self.offsets[name]
         return slice(o, o + self.components[name].ndof)
 
     # -- exact dynamic stiffness
@@ -248,7 +248,7 @@ class Assembly(WWCount):
         for (name, c), B in zip(self.components.items(), blocks):
             s = self.component_slice(name)
             D[s, s] += B
-        for idx, B in zip(self._att_idx, atts):
+        for idx, B in zip(self.attachment_indices, atts):
             D[np.ix_(idx, idx)] += B
         return D
 
@@ -294,7 +294,7 @@ class Assembly(WWCount):
             M[s, s] += m
             if g is not None:
                 G[s, s] += g
-        for idx, a in zip(self._att_idx, self.attachments):
+        for idx, a in zip(self.attachment_indices, self.attachments):
             ix = np.ix_(idx, idx)
             K[ix] += a.K
             M[ix] += a.M

@@ -1,8 +1,8 @@
-"""Natural modes of an :class:`bogietrack.eigen.Assembly`: vectors, normalisation,
+"""Natural modes of an :class:`bogietrack.numerics.Assembly`: vectors, normalisation,
 orthogonality (APPENDIX of the paper) and whirl classification.
 
 The mode vectors are null vectors of the exact dynamic stiffness at the roots
-found by :func:`bogietrack.eigen.find_roots`; the continuous eigenfunctions are
+found by :func:`bogietrack.numerics.find_roots`; the continuous eigenfunctions are
 evaluated by the components (e.g. :meth:`bogietrack.wheelset.WheelsetModel.bending_shape`).
 Normalisation: ``gamma_m^2 = 1`` (1 kg in bending, 1 kg m^2 in torsion).
 """
@@ -16,12 +16,12 @@ import numpy as np
 import scipy.linalg
 
 __all__ = ["Mode", "compute_modes", "modal_matrices", "gyroscopic_orthogonality", "mass_gram_schmidt",
-           "finish_vector"]
+           "finish_vector", "ModeData", "gyroscopic_matrix", "whirl_sense"]
 
 
 @dataclass
 class Mode:
-    """One natural mode of an :class:`~bogietrack.eigen.Assembly`.
+    """One natural mode of an :class:`~bogietrack.numerics.Assembly`.
 
     Attributes
     ----------
@@ -52,8 +52,14 @@ class Mode:
         return self.omega / (2 * math.pi)
 
 
-class _ModeData:
-    """Cached quadrature samples and discrete matrices for fast products."""
+class ModeData:
+    """Cached quadrature samples and discrete matrices for fast mass/stiffness products.
+
+    Parameters
+    ----------
+    assembly : Assembly
+        The assembly whose mode vectors are multiplied.
+    """
 
     def __init__(self, assembly):
         self.asm = assembly
@@ -72,7 +78,7 @@ class _ModeData:
                 k, m, _ = c.matrices()
                 M[s, s] += m
                 K[s, s] += k
-        for idx, a in zip(assembly._att_idx, assembly.attachments):
+        for idx, a in zip(assembly.attachment_indices, assembly.attachments):
             M[np.ix_(idx, idx)] += a.M
             K[np.ix_(idx, idx)] += a.K
         self.M, self.K = M, K
@@ -96,22 +102,44 @@ class _ModeData:
 
 def _products(assembly, xa, wa, xb, wb):
     """Mass and stiffness products of two global vectors (components + attachments)."""
-    return _ModeData(assembly).products(xa, wa, xb, wb)
+    return ModeData(assembly).products(xa, wa, xb, wb)
 
 
-def _gyro(assembly):
+def gyroscopic_matrix(assembly):
+    """Assembled discrete gyroscopic matrix ``G`` of an assembly (components and attachments).
+
+    Parameters
+    ----------
+    assembly : Assembly
+
+    Returns
+    -------
+    numpy.ndarray (ndof, ndof)
+    """
     G = np.zeros((assembly.ndof, assembly.ndof))
     for name, c in assembly.components.items():
         s = assembly.component_slice(name)
         G[s, s] += c.gyroscopic()
-    for idx, a in zip(assembly._att_idx, assembly.attachments):
+    for idx, a in zip(assembly.attachment_indices, assembly.attachments):
         if a.G is not None:
             G[np.ix_(idx, idx)] += a.G
     return G
 
 
-def _whirl(assembly, x):
-    """Orbit sense: sum over wheelset nodes of m Im(U conj(W)) (> 0: forward, u -> w)."""
+def whirl_sense(assembly, x):
+    """Orbit sense of a mode: sum over the wheelset nodes of ``m Im(U conj(W))`` times sign(Omega).
+
+    Parameters
+    ----------
+    assembly : Assembly
+    x : numpy.ndarray
+        Complex mode vector.
+
+    Returns
+    -------
+    float
+        ``> 0``: forward whirl (u turns towards w with the spin), ``< 0``: backward.
+    """
     tot = 0.0
     for name, c in assembly.components.items():
         if getattr(c, "Omega", 0.0) == 0.0 or not hasattr(c, "model"):
@@ -135,7 +163,7 @@ def mass_gram_schmidt(md, X, w):
 
     Parameters
     ----------
-    md : _ModeData
+    md : ModeData
         Continuous mass/stiffness products of the assembly.
     X : ndarray (ndof, m)
         Null vectors; changed in place and returned.
@@ -159,7 +187,7 @@ def finish_vector(md, x, w, spinning, normalise=True):
 
     Parameters
     ----------
-    md : _ModeData
+    md : ModeData
     x : ndarray
         Mode vector.
     w : float
@@ -186,7 +214,7 @@ def finish_vector(md, x, w, spinning, normalise=True):
 
 
 def compute_modes(assembly, roots, normalise=True):
-    """Mode vectors for the roots of :func:`bogietrack.eigen.find_roots`.
+    """Mode vectors for the roots of :func:`bogietrack.numerics.find_roots`.
 
     Each vector is a null vector of ``D(omega)``; within a cluster of equal
     frequencies the basis is made plane-pure (u or w dominated) where possible
@@ -195,10 +223,10 @@ def compute_modes(assembly, roots, normalise=True):
 
     Parameters
     ----------
-    assembly : bogietrack.eigen.Assembly
+    assembly : bogietrack.numerics.Assembly
         The system whose roots were found.
-    roots : bogietrack.eigen.RootResult
-        Output of :func:`bogietrack.eigen.find_roots`.
+    roots : bogietrack.numerics.RootResult
+        Output of :func:`bogietrack.numerics.find_roots`.
     normalise : bool
         Scale to ``gamma_m^2 = 1``.
 
@@ -209,9 +237,9 @@ def compute_modes(assembly, roots, normalise=True):
     modes = []
     om, mult = roots.omega, roots.multiplicity
     i = 0
-    G = _gyro(assembly)
+    G = gyroscopic_matrix(assembly)
     spinning = np.any(G != 0)
-    md_ = _ModeData(assembly)
+    md_ = ModeData(assembly)
     while i < len(om):
         m = int(mult[i])
         w = float(np.mean(om[i:i + m]))
@@ -226,7 +254,7 @@ def compute_modes(assembly, roots, normalise=True):
             X = mass_gram_schmidt(md_, X, w)
         for a in range(m):
             x, g2 = finish_vector(md_, X[:, a], w, spinning, normalise)
-            modes.append(Mode(w, x, g2, m, _whirl(assembly, x) if spinning else None))
+            modes.append(Mode(w, x, g2, m, whirl_sense(assembly, x) if spinning else None))
         i += m
     return modes
 
@@ -239,7 +267,7 @@ def modal_matrices(assembly, modes):
 
     Parameters
     ----------
-    assembly : bogietrack.eigen.Assembly
+    assembly : bogietrack.numerics.Assembly
     modes : list of Mode
 
     Returns
@@ -250,7 +278,7 @@ def modal_matrices(assembly, modes):
     n = len(modes)
     Mm = np.zeros((n, n), dtype=complex)
     Km = np.zeros_like(Mm)
-    md_ = _ModeData(assembly)
+    md_ = ModeData(assembly)
     for a in range(n):
         for b in range(a, n):
             m, k = md_.products(modes[a].vector, modes[a].omega,
@@ -277,18 +305,18 @@ def gyroscopic_orthogonality(assembly, modes):
 
     Parameters
     ----------
-    assembly : bogietrack.eigen.Assembly
+    assembly : bogietrack.numerics.Assembly
     modes : list of Mode
 
     Returns
     -------
     A, B : ndarray (complex)
     """
-    G = _gyro(assembly)
+    G = gyroscopic_matrix(assembly)
     n = len(modes)
     A = np.zeros((n, n), dtype=complex)
     B = np.zeros_like(A)
-    md_ = _ModeData(assembly)
+    md_ = ModeData(assembly)
     for a in range(n):
         for b in range(n):
             xa, xb = modes[a].vector, modes[b].vector

@@ -2,8 +2,8 @@
 
 Local maxima of ``|alpha(f)|`` refined by a parabola in log-log, and the
 prominence measure ``P`` that tells a marked resonance (``P > 1``) from a
-shoulder or a dip.  Used for the reference track (:func:`bogietrack.reference.resonances`),
-the dynamic cushion and the comparison of the two (``bogietrack.system``).
+shoulder or a dip.  Used for the reference track (:func:`bogietrack.track.reference.resonances`),
+the dynamic cushion and the comparison of the two (``bogietrack``).
 """
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ import numpy as np
 
 from .._validation import ParameterError, check_freqs, check_int, check_number
 
-__all__ = ["find_peaks_resonances", "peak_prominence", "PROMINENCE_RATIO"]
+__all__ = ["find_peaks_resonances", "peak_prominence", "peak_indices", "PROMINENCE_RATIO"]
 
 #: Frequency ratio of the prominence measure of :func:`find_peaks_resonances`.
 PROMINENCE_RATIO = 1.2
@@ -100,7 +100,7 @@ def find_peaks_resonances(freqs, alpha, n=3):
     f, a = _peak_input(freqs, alpha)
     if n is not None:
         n = check_int("n", n, 1)
-    i = np.nonzero((a[1:-1] > a[:-2]) & (a[1:-1] >= a[2:]))[0] + 1
+    i = peak_indices(a)
     x, y = np.log(f), np.log(a)
     x0, x1, x2, y0, y1, y2 = x[i - 1], x[i], x[i + 1], y[i - 1], y[i], y[i + 1]
     den = (x1 - x0) * (y1 - y2) - (x1 - x2) * (y1 - y0)
@@ -116,3 +116,35 @@ def find_peaks_resonances(freqs, alpha, n=3):
         keep = np.sort(np.argsort(-prom, kind="stable")[:n])
         fp, prom = fp[keep], prom[keep]
     return fp, prom
+
+
+def peak_indices(y, rel_prominence=0.0, n=None):
+    """Indices of the local maxima of a sampled curve, the one peak picker of bogietrack.
+
+    A peak is a sample above both neighbours (a flat top counts once, at its
+    middle; end samples are never peaks), as :func:`scipy.signal.find_peaks`.
+
+    Parameters
+    ----------
+    y : array_like
+        Real samples (e.g. ``|alpha(f)|`` or an amplitude spectrum).
+    rel_prominence : float
+        Keep only peaks whose prominence is at least this fraction of ``max(y)``.
+    n : int, optional
+        Keep the ``n`` highest peaks.
+
+    Returns
+    -------
+    numpy.ndarray of int
+        Ascending indices.
+    """
+    import scipy.signal
+
+    y = np.asarray(y, dtype=float)
+    if y.size < 3:
+        return np.zeros(0, dtype=int)
+    prom = None if rel_prominence <= 0.0 else rel_prominence * float(np.max(y))
+    idx = scipy.signal.find_peaks(y, prominence=prom)[0]
+    if n is not None and idx.size > n:
+        idx = np.sort(idx[np.argsort(-y[idx], kind="stable")[:n]])
+    return idx

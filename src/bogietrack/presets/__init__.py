@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import re
 import tomllib
 from importlib import resources
 from pathlib import Path
@@ -27,7 +28,7 @@ from pathlib import Path
 from .._validation import ParameterError as _ParameterError
 from ..params import Bogie as _Bogie, Track as _Track
 
-__all__ = ["bogie", "track", "names", "load", "text", "sources", "dumps"]
+__all__ = ["bogie", "track", "names", "load", "text", "sources", "dumps", "update_text", "builtin_path"]
 
 _KINDS = {"bogie": _Bogie, "track": _Track}
 _TOP_EXTRA = {"kind", "description"}
@@ -55,7 +56,19 @@ def names(kind: str | None = None) -> dict:
     return out if kind is None else out[kind]
 
 
-def _builtin_path(kind: str, name: str):
+def builtin_path(kind: str, name: str):
+    """Path of a built-in preset file (read only: copy it to edit).
+
+    Parameters
+    ----------
+    kind : {"bogie", "track"}
+    name : str
+        Preset name (see :func:`names`).
+
+    Returns
+    -------
+    importlib.resources.abc.Traversable
+    """
     avail = names(kind)
     if name not in avail:
         raise _ParameterError(f"{kind} preset", name,
@@ -81,7 +94,7 @@ def text(kind: str, name_or_path) -> str:
             return p.read_text()
         except OSError as exc:
             raise _ParameterError(f"{kind} file", str(p), f"cannot be read ({exc.strerror})") from None
-    return _builtin_path(kind, str(name_or_path)).read_text()
+    return builtin_path(kind, str(name_or_path)).read_text()
 
 
 def load(kind: str, name_or_path):
@@ -263,7 +276,7 @@ def _fmt(v):
     return repr(float(v))
 
 
-def dumps(obj, srcs=None, header="") -> str:
+def dumps(obj, srcs=None, header="", description=None) -> str:
     """Write a Bogie or Track as TOML that :func:`load` reads back.
 
     Parameters
@@ -273,11 +286,15 @@ def dumps(obj, srcs=None, header="") -> str:
         ``{key path: source text}``; numbers without an entry get ``""``.
     header : str
         Comment lines placed at the top.
+    description : str, optional
+        One-line description written after ``kind``.
     """
     kind = "bogie" if isinstance(obj, _Bogie) else "track"
     srcs = srcs or {}
     lines = [f"# {ln}" if ln else "#" for ln in header.splitlines()]
     lines += [f'kind = "{kind}"']
+    if description:
+        lines += [f'description = "{description.replace(chr(34), chr(39))}"']
     tables = []
 
     def scalar_lines(o, path):
@@ -310,3 +327,51 @@ def dumps(obj, srcs=None, header="") -> str:
     for head, body in tables:
         lines += ["", head] + body
     return "\n".join(lines) + "\n"
+
+
+_LINE = re.compile(r'^(?P<key>\w+)\s*=\s*\{\s*value\s*=\s*(?P<val>[^,]+),\s*unit\s*=\s*"(?P<unit>[^"]*)",'
+                   r'\s*source\s*=\s*"(?P<src>[^"]*)"\s*\}(?P<rest>.*)$')
+
+
+def update_text(toml_text, changes):
+    """Change numbers of a parameter file in place, keeping its layout and comments.
+
+    Parameters
+    ----------
+    toml_text : str
+        A parameter file (every number an inline table with value, unit, source).
+    changes : dict
+        ``{key path: (value, source)}`` with key paths as in :func:`sources`
+        without the leading kind, e.g. ``"frame.mass"`` or
+        ``"wheelset.rings[2].mass"``.
+
+    Returns
+    -------
+    str
+        The new text; raises :class:`bogietrack.ParameterError` if a key path is
+        not in the file.
+    """
+    table, counts, done = "", {}, set()
+    out = []
+    for ln in toml_text.splitlines():
+        st = ln.strip()
+        if st.startswith("[[") :
+            name = st.split("#")[0].strip().strip("[]")
+            counts[name] = counts.get(name, -1) + 1
+            table = f"{name}[{counts[name]}]"
+        elif st.startswith("["):
+            table = st.split("#")[0].strip().strip("[]")
+        m = _LINE.match(st)
+        if m:
+            key = f"{table}.{m.group('key')}" if table else m.group("key")
+            if key in changes:
+                value, src = changes[key]
+                src = str(src).replace('"', "'")
+                ln = (f'{m.group("key")} = {{ value = {_fmt(value)}, unit = "{m.group("unit")}", '
+                      f'source = "{src}" }}{m.group("rest")}')
+                done.add(key)
+        out.append(ln)
+    missing = sorted(set(changes) - done)
+    if missing:
+        raise _ParameterError("key", missing[0], "not a number of this parameter file")
+    return "\n".join(out) + "\n"

@@ -8,7 +8,8 @@ from ._track import TrackResult, TracksComparison
 from ._modes import ModesResult, plot_bending_modes, plot_campbell, plot_torsion_modes
 from ._frf import FRFResult
 from ._simulation import SimulationResult
+from ._wheelset import WheelsetModesResult
 
 __all__ = ["FORMAT", "Result", "check_figure_path", "jsonable", "save_figure", "TrackResult",
            "TracksComparison", "ModesResult", "plot_bending_modes", "plot_campbell",
-           "plot_torsion_modes", "FRFResult", "SimulationResult"]
+           "plot_torsion_modes", "FRFResult", "SimulationResult", "WheelsetModesResult"]

@@ -28,11 +28,12 @@ import io
 import json
 import math
 import os
-import tempfile
+import zipfile
 from pathlib import Path
 
 import numpy as np
 
+from .._files import atomic_write
 from .._validation import ParameterError
 
 __all__ = ["Result", "load", "jsonable", "FORMAT", "check_figure_path", "save_figure"]
@@ -104,15 +105,12 @@ def _encode(x, arrays, key):
         return {"__tuple__": [_encode(v, arrays, f"{key}.{i}") for i, v in enumerate(x)]}
     if isinstance(x, list):
         return [_encode(v, arrays, f"{key}.{i}") for i, v in enumerate(x)]
-    if isinstance(x, (np.floating, float)) and not isinstance(x, bool):
-        x = float(x)
+    if isinstance(x, np.generic):          # numpy scalars keep their type
+        return {"__scalar__": x.dtype.str, "value": _encode(x.item(), arrays, key)}
+    if isinstance(x, float):
         return x if math.isfinite(x) else {"__float__": repr(x)}
-    if isinstance(x, (complex, np.complexfloating)):
-        return {"__complex__": [_encode(float(x.real), arrays, key), _encode(float(x.imag), arrays, key)]}
-    if isinstance(x, np.bool_):
-        return bool(x)
-    if isinstance(x, np.integer):
-        return int(x)
+    if isinstance(x, complex):
+        return {"__complex__": [_encode(x.real, arrays, key), _encode(x.imag, arrays, key)]}
     if x is None or isinstance(x, (str, int, bool)):
         return x
     raise ParameterError("result field", type(x).__name__, "not a savable type")
@@ -127,6 +125,8 @@ def _decode(x, arrays):
         return arrays[x["__array__"]]
     if "__float__" in x:
         return float(x["__float__"])
+    if "__scalar__" in x:
+        return np.dtype(x["__scalar__"]).type(_decode(x["value"], arrays))
     if "__complex__" in x:
         re_, im = (_decode(v, arrays) for v in x["__complex__"])
         return complex(re_, im)
@@ -152,22 +152,6 @@ def _decode(x, arrays):
 
 
 # ----------------------------------------------------------------------------- files
-def _atomic_write(path, write):
-    """Write through a temporary file in the same directory, then rename."""
-    path = Path(path)
-    if not path.parent.is_dir():
-        raise ParameterError("path", str(path), f"directory {str(path.parent)!r} does not exist")
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            write(fh)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
-
-
 def _header(result):
     from .. import __version__
 
@@ -203,7 +187,7 @@ def load(path):
     try:
         if p.suffix == ".json":
             summary = json.loads(p.read_text())
-            doc = summary.pop("bogietrack") if isinstance(summary, dict) else None
+            doc = summary.pop("bogietrack", None) if isinstance(summary, dict) else None
             if isinstance(doc, dict):
                 doc["summary"] = summary
             arrays = None
@@ -211,7 +195,7 @@ def load(path):
             with np.load(p, allow_pickle=False) as z:
                 arrays = {k: z[k] for k in z.files}
             doc = json.loads(str(arrays.pop("__bogietrack__")))
-    except (ValueError, KeyError, OSError, UnicodeDecodeError, EOFError) as exc:
+    except (ValueError, KeyError, OSError, UnicodeDecodeError, EOFError, zipfile.BadZipFile) as exc:
         raise ParameterError("path", str(path), f"not a readable bogietrack result ({type(exc).__name__})") \
             from None
     if not isinstance(doc, dict) or doc.get("format", {}).get("name") != FORMAT["name"]:
@@ -296,7 +280,7 @@ class Result:
         if p.suffix == ".json":
             # the summary's keys at the top, the file's own description under "bogietrack"
             text = json.dumps({**self.to_dict(), "bogietrack": doc}, indent=1, allow_nan=False) + "\n"
-            return _atomic_write(p, lambda fh: fh.write(text.encode()))
+            return atomic_write(p, lambda fh: fh.write(text.encode()))
         doc["summary"] = self.to_dict()
         if self.summary_only:
             raise ParameterError("path", str(path), "a result read from .json holds no arrays; save it as .json")
@@ -304,7 +288,7 @@ class Result:
         doc["state"] = _encode(self, arrays, "r")
         buf = io.BytesIO()
         np.savez(buf, __bogietrack__=np.array(json.dumps(doc, allow_nan=False)), **arrays)
-        return _atomic_write(p, lambda fh: fh.write(buf.getvalue()))
+        return atomic_write(p, lambda fh: fh.write(buf.getvalue()))
 
     # -- figures
     def plot(self, target=None, **options):
@@ -391,4 +375,4 @@ def save_figure(fig, path, dpi=120):
     """
     p = check_figure_path(path)
     fmt = p.suffix.lstrip(".").lower()
-    return _atomic_write(p, lambda fh: fig.savefig(fh, format=fmt, dpi=dpi, bbox_inches="tight"))
+    return atomic_write(p, lambda fh: fig.savefig(fh, format=fmt, dpi=dpi, bbox_inches="tight"))

@@ -1,6 +1,6 @@
 """Natural-vibration results of the bogie-track system and their figures (Figs. 6, 7, Campbell).
 
-:class:`ModesResult` is returned by :meth:`bogietrack.system.System.modes` and by
+:class:`ModesResult` is returned by :meth:`bogietrack.System.modes` and by
 :func:`modes_result`; it has ``to_dict()``, ``save(path)`` (``.json``/``.npz``) and
 ``plot(path_or_dir)``.
 """
@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from ..bogie import PAPER_HARD_120_8, match_paper_modes
-from .._validation import ParameterError, check_number
+from .._validation import ParameterError
 from ._io import Result, check_figure_path, save_figure
 
 __all__ = ["ModesResult", "plot_bending_modes", "plot_torsion_modes",
@@ -306,7 +306,7 @@ def plot_campbell(campbell, fig=None, ax=None):
     -------
     matplotlib.figure.Figure
     """
-    if not campbell or not campbell.get("omega_rad_s"):
+    if not campbell or not campbell.get("Omega_rad_per_s"):
         raise ParameterError("campbell", campbell, "a non-empty Campbell diagram")
     if ax is None:
         fig = _new(fig, (7, 5))
@@ -315,7 +315,7 @@ def plot_campbell(campbell, fig=None, ax=None):
         fig = ax.figure
     mk = {"forward": ("^", "C3"), "backward": ("v", "C0"), None: ("o", "0.4")}
     seen = set()
-    for Om, fs, ws in zip(campbell["omega_rad_s"], campbell["f_hz"], campbell["whirl"]):
+    for Om, fs, ws in zip(campbell["Omega_rad_per_s"], campbell["f_hz"], campbell["whirl"]):
         for f, w in zip(fs, ws):
             m, c = mk.get(w, mk[None])
             lab = (w or "Omega = 0") if (w not in seen) else None

@@ -8,6 +8,7 @@ import numpy as np
 
 from .._validation import ParameterError
 from ..defaults import WHEELS
+from ..numerics import peak_indices
 from ._io import Result
 
 __all__ = ["SimulationResult"]
@@ -63,7 +64,7 @@ class SimulationResult(Result):
 
     @classmethod
     def from_solution(cls, sim, t, y, success, message, nfev):
-        """Build from a :class:`bogietrack.simulate.Simulation` and solver arrays."""
+        """Build from a :class:`bogietrack.analysis.Simulation` and solver arrays."""
         N = sim.N
         r, rd = y[:N], y[N:]
         Q = np.empty((4, t.size))
@@ -76,7 +77,7 @@ class SimulationResult(Result):
                 "Omega_rad_per_s": mm.Omega, "sleeper_frequency_hz": mm.v0 / mm.track.sleeper_spacing,
                 "unbalance_frequency_hz": mm.Omega / (2 * np.pi), "static_wheel_load_n": sim.Q0,
                 "n_bending_modes": mm.n_bending, "n_torsion_modes": mm.n_torsion,
-                "basis_f_max_hz": mm.f_max, "hertz": sim.hertz, "creep": sim.creep,
+                "basis_f_max_hz": mm.basis_f_max, "hertz": sim.hertz, "creep": sim.creep,
                 "parametric": sim.parametric, "unbalance": sim.unbalance, "rhs_evaluations": int(nfev),
                 "curve_radius_m": None if np.isinf(sim.curve_radius) else sim.curve_radius,
                 "cant_m": sim.cant, "unbalanced_lateral_acceleration_m_per_s2": sim.lateral_acceleration}
@@ -168,6 +169,4 @@ def _dominant(t, x, n=3):
     f = np.fft.rfftfreq(x.size, dt)
     if S.size < 3 or not np.any(S > 0):
         return []
-    pk = [i for i in range(1, S.size - 1) if S[i] >= S[i - 1] and S[i] >= S[i + 1]]
-    pk.sort(key=lambda i: -S[i])
-    return sorted(float(f[i]) for i in pk[:n])
+    return [float(f[i]) for i in peak_indices(S, n=n)]

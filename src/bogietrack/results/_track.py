@@ -11,7 +11,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .._validation import ParameterError
 from ._io import Result
 
 __all__ = ["TrackResult", "TracksComparison"]
@@ -134,6 +133,13 @@ class TracksComparison(Result):
 
     kind = "tracks"
     panels = (2, 2, (11.0, 7.0))
+
+    def __post_init__(self):
+        if not self.meta:
+            from .. import __version__
+
+            self.meta = {"bogietrack_version": __version__,
+                         "results": [getattr(r, "meta", {}) for r in self.results]}
 
     def _summary(self):
         return {r.name: r.to_dict() for r in self.results}

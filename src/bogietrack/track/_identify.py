@@ -3,7 +3,7 @@
 For every track type, direction (vertical, lateral) and position (over the
 sleeper ``s``, between the sleepers ``b``) the cushion masses, stiffnesses and
 damping are fitted with :func:`scipy.optimize.least_squares` so that the
-cushion reproduces the reference model (:mod:`bogietrack.reference`: a UIC60
+cushion reproduces the reference model (:mod:`bogietrack.track.reference`: a UIC60
 Timoshenko rail on discrete pad-sleeper-ballast supports, into which no cushion
 parameter is fitted):
 
@@ -46,7 +46,7 @@ __all__ = ["TRACK_DATA", "RAIL_UIC60", "base_support", "identify_track", "fit_cu
            "FIT_FREQS", "IDENTIFIED_TAG", "fit_cushion_pair", "BOUNDS",
            "peak_modal_energies"]
 
-IDENTIFIED_TAG = "[ID] bogietrack identify-track (src/bogietrack/identify.py), fitted to the reference model"
+IDENTIFIED_TAG = "[ID] bogietrack identify-track (src/bogietrack/track/_identify.py), fitted to the reference model"
 
 #: UIC60 (60E1) rail, with sources.
 RAIL_UIC60 = {

@@ -25,8 +25,8 @@ alone, vectorised over frequency; transfer receptances mesh ``n_bays`` bays
 explicitly (banded solve per frequency) between the exact terminations.
 
 Resonances (:func:`resonances`) are the peaks of the damped receptance; the
-peak detection and the prominence measure are in :mod:`bogietrack.peaks`
-(``find_peaks_resonances``, ``peak_prominence``, re-exported here).
+peak detection and the prominence measure are in :mod:`bogietrack.numerics`
+(``find_peaks_resonances``, ``peak_prominence``).
 
 Conventions: SI units; ``x(t) = Re(X exp(j w t))``; receptance ``X / F`` (m/N).
 """
@@ -46,15 +46,14 @@ from .._validation import ParameterError as _ParameterError
 from .._validation import check_choice as _check_choice, check_freqs as _check_freqs
 from .._validation import check_int as _check_int, check_number as _check_number
 from ..params import RailSection as _RailSection, Support as _Support
-from ..numerics import PROMINENCE_RATIO, find_peaks_resonances as _find_peaks_resonances
+from ..numerics import find_peaks_resonances as _find_peaks_resonances
 from ..numerics import peak_prominence as _peak_prominence
 
 __all__ = [
     "receptance", "static_stiffness", "resonances",
     "winkler_receptance", "winkler_static_stiffness",
     "pinned_pinned_frequency_timoshenko", "timoshenko_element_matrices",
-   
-    "DEFAULT_N_BAYS", "DEFAULT_ELEMENTS_PER_BAY",
+    "beam_properties", "support_parameters", "DEFAULT_N_BAYS", "DEFAULT_ELEMENTS_PER_BAY",
 ]
 
 #: Default number of explicitly meshed bays for transfer receptances.
@@ -91,7 +90,19 @@ def _check_support(support):
 
 
 # --------------------------------------------------------------------------- closed forms
-def _beam_props(rail, direction):
+def beam_properties(rail, direction):
+    """Timoshenko properties of the rail in one bending plane.
+
+    Parameters
+    ----------
+    rail : RailSection
+    direction : {"vertical", "lateral"}
+
+    Returns
+    -------
+    tuple of float
+        ``(EI, kappa G A, m, rho I)`` in N m^2, N, kg/m, kg m.
+    """
     I = rail.I_vertical if direction == "vertical" else rail.I_lateral
     kappa = (rail.shear_coefficient_vertical if direction == "vertical"
              else rail.shear_coefficient_lateral)
@@ -127,7 +138,7 @@ def pinned_pinned_frequency_timoshenko(rail, sleeper_spacing, direction="vertica
     _check_rail(rail)
     _check_choice("direction", direction, _DIRECTIONS)
     ls = _check_number("sleeper_spacing", sleeper_spacing, low=0.0, low_open=True)
-    EI, kGA, m, rhoI = _beam_props(rail, direction)
+    EI, kGA, m, rhoI = beam_properties(rail, direction)
     k = math.pi / ls
     a = rhoI * m / kGA
     b = m + rhoI * k ** 2 + m * EI * k ** 2 / kGA   # rho I k^2 E/(kappa G) = m EI k^2 / kGA
@@ -255,7 +266,19 @@ def _shape(xi, L, phi):
 
 
 # --------------------------------------------------------------------------- assembly
-def _support_params(support, direction):
+def support_parameters(support, direction):
+    """Pad and ballast stiffness and damping of one rail seat in one direction.
+
+    Parameters
+    ----------
+    support : Support
+    direction : {"vertical", "lateral"}
+
+    Returns
+    -------
+    tuple of float
+        ``(k_pad, d_pad, k_ballast, d_ballast)`` in N/m and N s/m.
+    """
     if direction == "vertical":
         return (support.pad_k_vertical, support.pad_d_vertical,
                 support.ballast_k_vertical, support.ballast_d_vertical)
@@ -271,8 +294,8 @@ def _coo_cells(rail, support, ls, direction, n_cells, epb):
     ``(w, theta)``; the sleeper dof follows the dofs of the rail node above it,
     so that the half bandwidth is 4.
     """
-    EI, kGA, m, rhoI = _beam_props(rail, direction)
-    kp, dp, kb, db = _support_params(support, direction)
+    EI, kGA, m, rhoI = beam_properties(rail, direction)
+    kp, dp, kb, db = support_parameters(support, direction)
     h = ls / epb
     n_el = n_cells * epb
     n_nodes = n_el + 1
@@ -324,7 +347,7 @@ def _assemble(rail, support, ls, direction, position, half_bays, epb):
     h = ls / epb
     x_nodes = -half + h * np.arange(n_cells * epb + 1)
     node0 = (n_cells * epb) // 2
-    EI, kGA, _, _ = _beam_props(rail, direction)
+    EI, kGA, _, _ = beam_properties(rail, direction)
     return SimpleNamespace(**mats, bw=bw, ndof=ndof, load_dof=int(rail_dofs[node0, 0]),
                            rail_dofs=rail_dofs, x_nodes=x_nodes, h=h,
                            phi=12.0 * EI / (kGA * h * h), half_length=half)
@@ -332,7 +355,7 @@ def _assemble(rail, support, ls, direction, position, half_bays, epb):
 
 def _support_stiffness(support, direction, omega):
     """Dynamic stiffness of pad - half sleeper - ballast seen from the rail, per frequency."""
-    kp, dp, kb, db = _support_params(support, direction)
+    kp, dp, kb, db = support_parameters(support, direction)
     kp = kp + 1j * omega * dp
     kb = kb + 1j * omega * db - omega ** 2 * support.sleeper_mass
     return kp * kb / (kp + kb)
@@ -358,7 +381,7 @@ def _join(A, B, extra=None):
 
 def _half_bay(rail, ls, direction, epb, omega, eta):
     """Dynamic stiffness ``(nf, 4, 4)`` of the bare rail over half a bay (epb/2 elements)."""
-    EI, kGA, m, rhoI = _beam_props(rail, direction)
+    EI, kGA, m, rhoI = beam_properties(rail, direction)
     Ke, Me = timoshenko_element_matrices(EI, kGA, m, rhoI, ls / epb)
     loss = np.where(omega > 0.0, eta, 0.0)[:, None, None]
     E = Ke * (1.0 + 1j * loss) - (omega ** 2)[:, None, None] * Me

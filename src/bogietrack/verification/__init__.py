@@ -2,6 +2,6 @@
 wheelset and bogie-track system (natural frequencies and FRF).
 """
 
-from ._fem import WheelsetFE, fe_natural_frequencies, FESystemFRF
+from ._fem import WheelsetFE, fe_natural_frequencies, FESystemFRF, beam_matrices
 
-__all__ = ['WheelsetFE', 'fe_natural_frequencies', 'FESystemFRF']
+__all__ = ['WheelsetFE', 'fe_natural_frequencies', 'FESystemFRF', 'beam_matrices']

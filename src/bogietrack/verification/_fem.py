@@ -3,12 +3,12 @@
 Euler-Bernoulli beam elements (Hermite cubic shape functions, consistent mass)
 in the two bending planes u, w; linear torsion elements; the same rigid rings
 on membranes, axle boxes and gyroscopic couples as (3.4), and the same
-:class:`bogietrack.eigen.DiscreteAttachment` objects as the exact model.
+:class:`bogietrack.numerics.DiscreteAttachment` objects as the exact model.
 The geometry (node placement, segment splitting) is re-derived here from the
 parameters, not taken from :mod:`bogietrack.wheelset`.
 
 The DOF keys are those of :class:`bogietrack.wheelset.WheelsetModel`
-(``"u@wheel0"``, ``"theta@box1"``...), so an :class:`~bogietrack.eigen.Assembly`
+(``"u@wheel0"``, ``"theta@box1"``...), so an :class:`~bogietrack.numerics.Assembly`
 can be built with either model and the same attachments.
 
 Solvers: :func:`scipy.linalg.eigh` for ``Omega = 0``; for ``Omega != 0`` the
@@ -24,14 +24,31 @@ import math
 import numpy as np
 import scipy.linalg
 
+from ..defaults import V0
 from .._validation import ParameterError, check_number
 
-__all__ = ["WheelsetFE", "fe_natural_frequencies", "FESystemFRF"]
+__all__ = ["WheelsetFE", "fe_natural_frequencies", "FESystemFRF", "beam_matrices"]
 
 _BEND = ("u", "du", "w", "dw")
 
 
-def _beam_KM(EI, rhoA, h):
+def beam_matrices(EI, rhoA, h):
+    """Stiffness and consistent mass of a cubic Euler-Bernoulli beam element.
+
+    Parameters
+    ----------
+    EI : float
+        Bending stiffness (N m^2).
+    rhoA : float
+        Mass per length (kg/m).
+    h : float
+        Element length (m).
+
+    Returns
+    -------
+    k, m : numpy.ndarray (4, 4)
+        For the DOFs ``(w_1, w'_1, w_2, w'_2)``.
+    """
     k = EI / h ** 3 * np.array([[12, 6 * h, -12, 6 * h],
                                 [6 * h, 4 * h * h, -6 * h, 2 * h * h],
                                 [-12, -6 * h, 12, -6 * h],
@@ -87,7 +104,7 @@ class WheelsetFE:
         self.key_points = np.array(key_pts)
         self.x_bend = mesh(h_max)
         self.x_tors = mesh(ht)
-        self._props = props
+        self.properties = props
 
         def labels(x):
             lab = {"end0": 0, "end1": len(x) - 1,
@@ -135,8 +152,8 @@ class _FEBending:
         K, M, G = np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, n))
         for e in range(nn - 1):
             h = x[e + 1] - x[e]
-            EI, rhoA, _, _ = fe._props(0.5 * (x[e] + x[e + 1]))
-            k, m = _beam_KM(EI, rhoA, h)
+            EI, rhoA, _, _ = fe.properties(0.5 * (x[e] + x[e + 1]))
+            k, m = beam_matrices(EI, rhoA, h)
             for off in (0, 2):
                 idx = np.array([4 * e + off, 4 * e + off + 1, 4 * e + 4 + off, 4 * e + 5 + off])
                 K[np.ix_(idx, idx)] += k
@@ -199,7 +216,7 @@ class _FETorsion:
         K, M = np.zeros((n, n)), np.zeros((n, n))
         for e in range(n - 1):
             h = x[e + 1] - x[e]
-            _, _, GJ, rhoJ = fe._props(0.5 * (x[e] + x[e + 1]))
+            _, _, GJ, rhoJ = fe.properties(0.5 * (x[e] + x[e + 1]))
             idx = np.ix_([e, e + 1], [e, e + 1])
             K[idx] += GJ / h * np.array([[1, -1], [-1, 1]])
             M[idx] += rhoJ * h / 6 * np.array([[2, 1], [1, 2]])
@@ -222,7 +239,7 @@ class _FETorsion:
 
 
 def fe_natural_frequencies(assembly, omega_max=None, return_vectors=False, zero_tol=1e-14):
-    """Natural frequencies of an FE :class:`~bogietrack.eigen.Assembly`.
+    """Natural frequencies of an FE :class:`~bogietrack.numerics.Assembly`.
 
     Massless DOFs (zero rows of ``M``) without gyroscopic terms are condensed
     statically (exact).  ``G = 0``: :func:`scipy.linalg.eigh` of ``(K, M)``;
@@ -293,7 +310,7 @@ def fe_natural_frequencies(assembly, omega_max=None, return_vectors=False, zero_
 class FESystemFRF:
     """Damped, gyroscopic finite-element bogie-track system for direct FRFs.
 
-    The independent counterpart of :class:`bogietrack.modal.ModalModel`: FE
+    The independent counterpart of :class:`bogietrack.analysis.ModalModel`: FE
     wheelsets (bending and torsion) in the same frame and mean-track
     attachments, with the same physical damping (Voigt ``e K_beam``,
     ``tau K_torsion``, bearing damping, suspension and track dampers,
@@ -314,10 +331,10 @@ class FESystemFRF:
         Include the creep damping.
     """
 
-    def __init__(self, bogie, track, *, v0=55.6, Omega=None, h_max=0.05, creep=True):
+    def __init__(self, bogie, track, *, v0=V0, Omega=None, h_max=0.05, creep=True):
         from ..bogie import BogieModel
         from ..analysis import creep_damping_coefficient, discrete_damping
-        from ..defaults import WHEEL_RINGS
+        from ..defaults import V0, WHEEL_RINGS
         from ..track import TrackModel
 
         Om = v0 / bogie.wheel.radius if Omega is None else float(Omega)
@@ -365,7 +382,7 @@ class FESystemFRF:
         return self.asm.dof_index(ref)
 
     def receptance(self, freqs, force, response):
-        """Direct complex receptance, same arguments as :meth:`bogietrack.modal.ModalModel.receptance`.
+        """Direct complex receptance, same arguments as :meth:`bogietrack.analysis.ModalModel.receptance`.
 
         Parameters
         ----------

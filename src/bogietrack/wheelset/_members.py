@@ -7,8 +7,8 @@ written with *scaled* hyperbolic functions (``cosh x, sinh x`` multiplied by
 ``2 exp(-x)``) and with cancellation-free power series for small arguments, so
 nothing overflows and nothing loses precision.  The clamped-clamped member
 counts ``J0`` are the member part of the Wittrick-Williams count; the assembly
-and the root search are in :mod:`bogietrack.eigen` (which re-exports every name
-of this module).
+and the root search are in :mod:`bogietrack.numerics`; the names of this module
+are public as ``bogietrack.wheelset.*``.
 
 Public objects
 --------------

@@ -5,7 +5,7 @@ wheels and brake disks are rigid rings on massless membranes of bending
 stiffness ``mu_i`` ((3.4)_5-(3.4)_8), the axle boxes are rigid bodies with mass,
 diametral and polar inertia ((3.4)_1-_3, (3.4)_9-_11).  Instead of the
 coefficient determinant ``det C(omega)`` of (3.9) the model is assembled from
-exact member dynamic stiffnesses (:mod:`bogietrack.eigen`) at the *nodes*
+exact member dynamic stiffnesses (:mod:`bogietrack.numerics`) at the *nodes*
 = segment borders (rings and boxes are placed on nodes; segments are split
 automatically where a ring or a box lies inside a segment).
 
@@ -325,15 +325,15 @@ class WheelsetModel:
         return sum(torsion_member_clamped_count(m.GJ, m.rhoJ, m.L, omega) for m in self.members)
 
     def bending(self, Omega=0.0):
-        """Bending component (for :class:`bogietrack.eigen.Assembly`) at spin ``Omega`` (rad/s)."""
+        """Bending component (for :class:`bogietrack.numerics.Assembly`) at spin ``Omega`` (rad/s)."""
         return _BendingComponent(self, float(check_number("Omega", Omega)))
 
     def torsion(self):
-        """Torsion component for :class:`bogietrack.eigen.Assembly`."""
+        """Torsion component for :class:`bogietrack.numerics.Assembly`."""
         return _TorsionComponent(self)
 
     # ------------------------------------------------------------------ shapes
-    def _locate(self, y):
+    def locate(self, y):
         y = np.atleast_1d(np.asarray(y, dtype=float))
         if np.any(y < -1e-12) or np.any(y > self.length + 1e-12):
             raise ParameterError("y", y, f"within [0, {self.length}]")
@@ -359,7 +359,7 @@ class WheelsetModel:
         U, W : ndarray, shape (nder+1, len(y))
             Vertical and longitudinal displacement functions (3.8)_1 and derivatives.
         """
-        y, k = self._locate(y)
+        y, k = self.locate(y)
         x = np.asarray(x)
         U = np.zeros((nder + 1, len(y)), dtype=x.dtype)
         W = np.zeros_like(U)
@@ -376,7 +376,7 @@ class WheelsetModel:
 
     def torsion_shape(self, x, omega, y, nder=0):
         """Eigenfunction ``Theta(y)`` (3.8)_2 from a torsion vector; shape (nder+1, len(y))."""
-        y, k = self._locate(y)
+        y, k = self.locate(y)
         x = np.asarray(x)
         T = np.zeros((nder + 1, len(y)), dtype=x.dtype)
         for e in np.unique(k):

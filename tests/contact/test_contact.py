@@ -57,8 +57,8 @@ from scipy.integrate import quad
 from scipy.special import ellipe, ellipk
 
 from bogietrack.contact import WheelRailContact, contact_angle, creep_forces, fast_creep_forces, fastsim, flange_slope, hertz, hertz_normal_force, kalker_coefficients, lateral_contact_stiffness, linear_creep_forces, paper_constants, paper_contact_functions, saturation_coefficient
-from bogietrack._validation import ParameterError
-from bogietrack.contact import _kalker as kalker_module
+from bogietrack import ParameterError
+from bogietrack.contact import TABLE_A_GT_B, TABLE_A_LT_B
 
 E_STEEL, NU, G_STEEL = 2.1e11, 0.28, 8.1e10
 
@@ -281,9 +281,9 @@ def _smooth_rows_ok(table, tol=0.005, lo=0.25, hi=4.0):
 
 
 def test_kalker_table_rows_smooth_and_detects_a_typo():
-    assert _smooth_rows_ok(kalker_module.TABLE_A_LT_B)
-    assert _smooth_rows_ok(kalker_module.TABLE_A_GT_B)
-    bad = kalker_module.TABLE_A_LT_B.copy()
+    assert _smooth_rows_ok(TABLE_A_LT_B)
+    assert _smooth_rows_ok(TABLE_A_GT_B)
+    bad = TABLE_A_LT_B.copy()
     bad[2, 1, 7] = 1.15           # the faulty copy's value
     assert not _smooth_rows_ok(bad)
 
@@ -829,9 +829,9 @@ def test_compiled_strip_kernel_equals_float_and_vectorised_paths(monkeypatch):
         xi, eta = 3e-3 * rng.standard_normal((2, 4))
         phi = 2.0 * rng.standard_normal(4)
         k = c.creep_forces(q, xi, eta, phi)
-        assert c._kernel is not None
-        f = c._strip_few(q, xi, eta, phi)
-        v = c._strip(np.maximum(q, 0.0), xi, eta, phi, q)
+        assert c.kernel is not None
+        f = c.strip_few(q, xi, eta, phi)
+        v = c.strip_vectorised(np.maximum(q, 0.0), xi, eta, phi, q)
         for a, b_, d in zip(k, f, v):
             assert np.allclose(a, b_, rtol=1e-12, atol=1e-9)
             assert np.allclose(a, d, rtol=1e-10, atol=1e-9)

@@ -14,7 +14,7 @@ import pytest
 import bogietrack as bt
 from bogietrack.verification import FESystemFRF
 from bogietrack.analysis import ModalModel, creep_damping_coefficient
-from bogietrack.numerics._modes import _ModeData
+from bogietrack.numerics import ModeData
 
 BOGIE = bt.presets.bogie("25ANa")
 HARD = bt.presets.track("hard")
@@ -36,7 +36,7 @@ def fe_response():
 
 def test_modal_matrices_orthogonal_identity(modal):
     """M_0 = I and K_0 = diag(omega_m^2) of the APPENDIX, from the eigenfunction products."""
-    md = _ModeData(modal.bending_assembly)
+    md = ModeData(modal.bending_assembly)
     P = modal.Phi_b[:, :20]
     w = modal.omega_m[:20]
     M = np.array([[md.products(P[:, a], w[a], P[:, b], w[b])[0] for b in range(20)]
@@ -85,7 +85,7 @@ def test_fe_frf_converges_to_modal(modal):
 
 def test_paper_basis_1300_hz_is_not_enough(fe_response):
     """The paper's 0-1300 Hz basis misses the rail-on-pad modes at 1.34-1.78 kHz (docs/model.md)."""
-    m13 = ModalModel(BOGIE, HARD, f_max=1300.0)
+    m13 = ModalModel(BOGIE, HARD, basis_f_max=1300.0)
     X = m13.receptance(FREQS, PAIR, OUTS[:3])
     err = np.abs(X - fe_response[:3]) / np.abs(fe_response[:3])
     assert m13.n_bending == 53
@@ -94,7 +94,7 @@ def test_paper_basis_1300_hz_is_not_enough(fe_response):
 
 def test_complex_form_equals_real_system_3_16(modal):
     """(3.16): the 2N real equations for C_i, S_i give the same response as the complex form."""
-    h = modal._combo(PAIR, "force")
+    h = modal.combination(PAIR, "force")
     N = modal.N
     D = modal.C + modal.G
     for f in (37.0, 126.0, 800.0):
@@ -108,7 +108,7 @@ def test_complex_form_equals_real_system_3_16(modal):
 
 def test_power_balance(modal):
     """Input power of the harmonic force = power dissipated by C_0 (C_g does no work)."""
-    h = modal._combo(PAIR, "force")
+    h = modal.combination(PAIR, "force")
     for f in (20.0, 70.0, 450.0):
         w = 2 * math.pi * f
         R = np.linalg.solve(modal.dynamic_matrix(w), h)
@@ -122,8 +122,8 @@ def test_reciprocity_with_spin_reversal():
     """alpha_ab(Omega) = alpha_ba(-Omega); at Omega = 0 the receptance matrix is symmetric."""
     a, b = {"ws1/u@wheel1": 1.0}, {"ws1/w@wheel0": 1.0}
     f = [45.0, 123.0, 300.0]
-    mp = ModalModel(BOGIE, HARD, f_max=600.0, Omega=150.0)
-    mn = ModalModel(BOGIE, HARD, f_max=600.0, Omega=-150.0)
+    mp = ModalModel(BOGIE, HARD, basis_f_max=600.0, Omega=150.0)
+    mn = ModalModel(BOGIE, HARD, basis_f_max=600.0, Omega=-150.0)
     ab = mp.receptance(f, a, b)
     ba = mn.receptance(f, b, a)
     assert np.allclose(ab, ba, rtol=1e-9, atol=0)
@@ -142,7 +142,7 @@ def test_creep_damping_scales_with_speed_and_couples_torsion():
                          HARD.rail.E, HARD.rail.nu)
     c11 = bt.contact.kalker_coefficients(h.a / h.b, HARD.rail.nu)[0]
     assert c2 == pytest.approx(HARD.rail.G * h.a * h.b * c11 / 60.0, rel=1e-12)
-    m0 = ModalModel(BOGIE, HARD, f_max=300.0, creep=False)
+    m0 = ModalModel(BOGIE, HARD, basis_f_max=300.0, creep=False)
     th = m0.receptance([100.0], PAIR, {"ws1/theta@wheel1": 1.0})
     assert np.all(th == 0)
 
@@ -182,10 +182,10 @@ def test_frf_bad_input(kwargs, name):
 
 def test_modal_bad_input():
     with pytest.raises(bt.ParameterError, match="f_max"):
-        ModalModel(BOGIE, HARD, f_max=-5.0)
+        ModalModel(BOGIE, HARD, basis_f_max=-5.0)
     with pytest.raises(bt.ParameterError, match="v0"):
         ModalModel(BOGIE, HARD, v0=0.0)
-    m = ModalModel(BOGIE, HARD, f_max=200.0)
+    m = ModalModel(BOGIE, HARD, basis_f_max=200.0)
     with pytest.raises(bt.ParameterError, match="ref"):
         m.shape("nonsense")
     with pytest.raises(bt.ParameterError, match="force"):

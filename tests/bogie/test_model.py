@@ -19,7 +19,7 @@ from bogietrack.cli import main
 from bogietrack.numerics import Assembly, find_roots
 from bogietrack.verification import WheelsetFE, fe_natural_frequencies
 from bogietrack.bogie import PARAMETERS, write_preset
-from bogietrack.bogie._identify import _get
+from bogietrack.bogie import get_parameter
 from bogietrack.numerics import modal_matrices
 
 OMEGA = 120.8
@@ -279,7 +279,7 @@ def test_system_modes_result(tmp_path):
 def test_identified_values_within_bounds(bogie):
     src = presets.sources("bogie", "25ANa")
     for path, unit, start, lo, hi, _ in PARAMETERS:
-        v = _get(bogie, path)
+        v = get_parameter(bogie, path)
         assert lo <= v <= hi, (path, v)
     for path, *_ in PARAMETERS:
         parts = path.split(".")
@@ -294,7 +294,7 @@ def test_identified_values_within_bounds(bogie):
 
 def test_write_preset_roundtrip(tmp_path):
     p = tmp_path / "b.toml"
-    shutil.copy(presets._builtin_path("bogie", "25ANa"), p)
+    shutil.copy(presets.builtin_path("bogie", "25ANa"), p)
     res = {"values": {"frame.mass": 2345.0, "wheelset.rings.wheel.membrane_stiffness": 5.5e7},
            "bounds": {"frame.mass": (2000.0, 3500.0),
                       "wheelset.rings.wheel.membrane_stiffness": (2e7, 1e9)},

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import scipy.linalg as sla
 
-from bogietrack._validation import ParameterError
+from bogietrack import ParameterError
 from bogietrack.params import RailSection, Support
 from bogietrack.track import reference as R
 from bogietrack.numerics import find_peaks_resonances, peak_prominence
@@ -65,7 +65,7 @@ HARD = _support(3.5e8, 150.0, 1.6e8)
 
 # --------------------------------------------------------------------------- element
 def test_element_stiffness_is_friedman_kosmatka_closed_form():
-    EI, kGA, m, rhoI = R._beam_props(UIC60, "vertical")
+    EI, kGA, m, rhoI = R.beam_properties(UIC60, "vertical")
     L = 0.05
     K, _ = R.timoshenko_element_matrices(EI, kGA, m, rhoI, L)
     p = 12 * EI / (kGA * L * L)
@@ -76,7 +76,7 @@ def test_element_stiffness_is_friedman_kosmatka_closed_form():
 
 
 def test_element_mass_euler_limit_is_classical_consistent_mass():
-    EI, _, m, _ = R._beam_props(UIC60, "vertical")
+    EI, _, m, _ = R.beam_properties(UIC60, "vertical")
     L = 0.1
     _, M = R.timoshenko_element_matrices(EI, 1e20, m, 0.0, L)
     Mc = m * L / 420 * np.array([[156, 22 * L, 54, -13 * L], [22 * L, 4 * L * L, 13 * L, -3 * L * L],
@@ -87,7 +87,7 @@ def test_element_mass_euler_limit_is_classical_consistent_mass():
 @pytest.mark.parametrize("direction", ["vertical", "lateral"])
 def test_simply_supported_span_converges_to_closed_form(direction):
     """FE eigenvalue of a pinned-pinned span vs the Timoshenko frequency equation."""
-    EI, kGA, m, rhoI = R._beam_props(UIC60, direction)
+    EI, kGA, m, rhoI = R.beam_properties(UIC60, direction)
     f_exact = R.pinned_pinned_frequency_timoshenko(UIC60, LS, direction)
     ne = R.DEFAULT_ELEMENTS_PER_BAY
     K, M = R.timoshenko_element_matrices(EI, kGA, m, rhoI, LS / ne)
@@ -303,7 +303,7 @@ def test_three_resonances(supports, name, direction):
         f = r[pos]
         assert len(f) == 3 and all(np.isfinite(f)) and f[0] < f[1] < f[2]
         # mode shapes: rail and sleeper in phase at f_in, in anti-phase at f_anti
-        kp, dp, kb, db = R._support_params(sup, direction)
+        kp, dp, kb, db = R.support_parameters(sup, direction)
         for fr, sign in ((f[0], 1.0), (f[1], -1.0)):
             w = 2 * math.pi * fr
             ratio = (kp + 1j * w * dp) / (kp + kb + 1j * w * (dp + db) - w * w * sup.sleeper_mass)

@@ -12,7 +12,7 @@ import scipy.optimize
 
 from bogietrack.numerics import Assembly, DiscreteAttachment, negative_count
 from bogietrack.wheelset import bending_member_clamped_count, bending_member_stiffness, bending_shape_matrix, torsion_member_stiffness, torsion_shape_matrix
-from bogietrack._validation import ParameterError
+from bogietrack import ParameterError
 from bogietrack.verification import WheelsetFE, fe_natural_frequencies
 from bogietrack.params import AxleBox, Material, Ring, Segment, Wheelset
 from bogietrack.numerics import gyroscopic_orthogonality, modal_matrices
@@ -86,10 +86,10 @@ def test_member_consistent_with_exact_shapes():
 
 def test_member_equals_condensed_fine_fe():
     """Dynamic condensation of a fine Hermite FE mesh converges to the exact member."""
-    from bogietrack.verification._fem import _beam_KM
+    from bogietrack.verification import beam_matrices
     n = 200
     h = L0 / n
-    k, m = _beam_KM(EI0, RA0, h)
+    k, m = beam_matrices(EI0, RA0, h)
     for lam in (3.0, 6.0):
         om = _omega_of_lam(lam)
         D = np.zeros((2 * n + 2, 2 * n + 2))

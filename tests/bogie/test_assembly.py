@@ -6,13 +6,21 @@ import math
 import numpy as np
 import pytest
 
-from bogietrack.bogie import TrackBlock, bogie_bending_assembly, bogie_bending_modes, bogie_campbell, lateral_bogie_modes
+from bogietrack.bogie import TrackBlock, bogie_bending_assembly, lateral_bogie_modes
+from bogietrack.numerics import compute_modes, find_roots
 from bogietrack.verification import WheelsetFE, fe_natural_frequencies
 from bogietrack.params import Bogie, Frame, Suspension, WheelProfile
 from bogietrack.numerics import modal_matrices
 from bogietrack.wheelset import WheelsetModel
 
-from test_wheelset import BOXES, OMEGA_200, rel, typical_wheelset
+from tests.wheelset.test_wheelset import BOXES, OMEGA_200, rel, typical_wheelset
+
+
+def bending_modes(model, bogie, f_max, *, Omega=0.0, track=None, hertz=None, f_min=None):
+    """Roots, modes and assembly of the coupled bending problem (3.4), (3.5), (3.9)."""
+    asm = bogie_bending_assembly(model, bogie, Omega=Omega, track=track, hertz=hertz)
+    roots = find_roots(asm, 2 * math.pi * f_max, None if f_min is None else 2 * math.pi * f_min)
+    return roots, compute_modes(asm, roots), asm
 
 
 def make_bogie(mu=2e7):
@@ -50,7 +58,7 @@ def test_coupled_bogie_ds_equals_fe(Omega, with_track):
     m = WheelsetModel(bg.wheelset, box_positions=BOXES)
     fe = WheelsetFE(bg.wheelset, box_positions=BOXES, h_max=0.05)
     tr = make_track() if with_track else None
-    r, modes, asm = bogie_bending_modes(m, bg, 260.0, Omega=Omega, track=tr, hertz=1.2e9)
+    r, modes, asm = bending_modes(m, bg, 260.0, Omega=Omega, track=tr, hertz=1.2e9)
     fasm = bogie_bending_assembly(m, bg, Omega=Omega, track=tr, hertz=1.2e9,
                                   components=(fe.bending(Omega), fe.bending(Omega)))
     f = fe_natural_frequencies(fasm, 2 * math.pi * 260.0)
@@ -75,7 +83,7 @@ def test_coupled_bogie_orthogonality():
     import scipy.linalg
     bg = make_bogie()
     m = WheelsetModel(bg.wheelset, box_positions=BOXES)
-    r, modes, asm = bogie_bending_modes(m, bg, 260.0, f_min=30.0, track=make_track(), hertz=1.2e9)
+    r, modes, asm = bending_modes(m, bg, 260.0, f_min=30.0, track=make_track(), hertz=1.2e9)
     Mm, Km = modal_matrices(asm, modes)
     assert np.allclose(np.diag(Mm), 1.0, rtol=1e-12)
     assert rel(np.diag(Km), r.omega ** 2) < 1e-8
@@ -114,7 +122,10 @@ def test_lateral_bogie_limits():
 def test_bogie_campbell_whirl():
     bg = make_bogie()
     m = WheelsetModel(bg.wheelset, box_positions=BOXES)
-    cd = bogie_campbell(m, bg, 100.0, [0.0, 120.0, 250.0], f_min=50.0)
+    cd = []
+    for Om in (0.0, 120.0, 250.0):
+        _, modes, _ = bending_modes(m, bg, 100.0, Omega=Om, f_min=50.0)
+        cd.append((Om, np.array([x.hz for x in modes]), [x.whirl for x in modes]))
     assert all(w is None for w in cd[0][2])
     for Om, hz, wh in cd[1:]:
         assert set(wh) == {"forward", "backward"}

@@ -26,7 +26,7 @@ LINEAR = dict(hertz="linear", creep="linear", parametric=False, unbalance=False)
 
 @pytest.fixture(scope="module")
 def modal():
-    return ModalModel(BOGIE, HARD, v0=75.6, f_max=1000.0)
+    return ModalModel(BOGIE, HARD, v0=75.6, basis_f_max=1000.0)
 
 
 def _steady_state(mm, h, omega):
@@ -39,7 +39,7 @@ def test_harmonic_force_stays_on_frf_steady_state(modal):
     f0, F = 83.0, 5e3
     w = 2 * math.pi * f0
     pair = {"ws1/u@wheel1": 1.0, "track/z3R_1": -1.0}
-    h = F * modal._combo(pair, "force")
+    h = F * modal.combination(pair, "force")
     R, y0 = _steady_state(modal, h, w)
     sim = Simulation(modal, force=lambda t: {"ws1/u@wheel1": F * math.cos(w * t),
                                              "track/z3R_1": -F * math.cos(w * t)}, **LINEAR)
@@ -74,7 +74,7 @@ def test_unbalance_forces_match_frequency_domain(modal):
 
 def test_energy_conserved_undamped_unilateral_hertz():
     """No damping, nonlinear unilateral Hertz, a wheel kicked off the rail: energy is conserved."""
-    mm = ModalModel(BOGIE, HARD, v0=75.6, f_max=600.0, creep=False)
+    mm = ModalModel(BOGIE, HARD, v0=75.6, basis_f_max=600.0, creep=False)
     mm.C[:] = 0.0                                     # gyroscopic G kept: it does no work
     sim = Simulation(mm, hertz="nonlinear", creep="none", parametric=False, unbalance=False)
     y0 = np.zeros(2 * mm.N)
@@ -100,7 +100,7 @@ def test_energy_conserved_undamped_unilateral_hertz():
 
 def test_parametric_static_response_matches_exact_assembly():
     """Track frozen at lambda = (1, 0): modal static response vs the exact assembly's D(0)."""
-    modal = ModalModel(BOGIE, HARD, v0=75.6, f_max=2000.0)
+    modal = ModalModel(BOGIE, HARD, v0=75.6, basis_f_max=2000.0)
     sim = Simulation(modal, hertz="linear", creep="linear", parametric=True, unbalance=False)
     a1, a2 = 0.5, -0.5
     nb = modal.n_bending                     # statics: bending only (the torsion has rigid modes)
@@ -143,7 +143,7 @@ def test_straight_track_left_right_symmetry_and_periodicity():
 def test_parametric_excitation_at_sleeper_frequency():
     """Only the sleeper passing: Q(t) periodic with l_s/v0 once the transient is gone."""
     v0 = 75.6
-    mm = ModalModel(BOGIE, HARD, v0=v0, f_max=600.0)
+    mm = ModalModel(BOGIE, HARD, v0=v0, basis_f_max=600.0)
     sim = Simulation(mm, hertz="nonlinear", creep="nonlinear", parametric=True, unbalance=False)
     res = sim.run(0.4, n_out=4001)
     T = HARD.sleeper_spacing / v0
@@ -213,7 +213,7 @@ def test_cli_simulate_json(capsys):
     assert main(["simulate", "--t-end", "0.01", "--basis-fmax", "400", "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
     assert d["success"] is True and d["info"]["track"] == "hard"
-    assert d["info"]["v0_m_per_s"] == 75.6 and len(d["summary"]["Q"]["mean"]) == 4
+    assert d["info"]["v0_m_per_s"] == bt.defaults.V0 and len(d["summary"]["Q"]["mean"]) == 4
     assert main(["simulate", "--track", "nope", "--json"]) == 2
     assert "nope" in capsys.readouterr().err
 

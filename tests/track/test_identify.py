@@ -58,11 +58,11 @@ def test_static_stiffness_ordering():
 
 @pytest.mark.slow
 def test_identification_reproduces_preset():
-    from bogietrack.track import _identify
+    from bogietrack.track import identify_track
 
     import dataclasses
 
-    trk, _, _ = identify.identify_track("hard")
+    trk, _, _ = identify_track("hard")
     shipped = presets.track("hard")
 
     def flat(o, path=""):

@@ -1,0 +1,109 @@
+"""The package's structure keeps its rules: one import path per public name, nothing
+private used across modules, no side effects on import."""
+
+import ast
+import importlib
+import inspect
+import pkgutil
+import subprocess
+import sys
+from pathlib import Path
+
+import bogietrack
+
+ROOT = Path(__file__).resolve().parents[1]
+SRC = ROOT / "src" / "bogietrack"
+
+
+def _modules():
+    yield "bogietrack"
+    for m in pkgutil.walk_packages(bogietrack.__path__, "bogietrack."):
+        yield m.name
+
+
+def _is_public(modname):
+    return not any(part.startswith("_") for part in modname.split("."))
+
+
+def _python_files():
+    for base in ("src", "tests", "benchmarks", "examples", "scripts"):
+        yield from (ROOT / base).rglob("*.py")
+
+
+def test_no_module_imports_an_underscored_name_from_another():
+    bad = []
+    for p in _python_files():
+        tree = ast.parse(p.read_text())
+        for node in ast.walk(tree):
+            if isinstance(node, ast.ImportFrom) and node.module != "__future__":
+                own = node.level == 0 and not (node.module or "").startswith("bogietrack")
+                if own:
+                    continue
+                for a in node.names:
+                    if a.name.startswith("_") and not a.name.startswith("__"):
+                        bad.append(f"{p.relative_to(ROOT)}:{node.lineno} imports {a.name}")
+    assert not bad, "\n".join(bad)
+
+
+def test_no_private_attribute_read_across_modules():
+    """``obj._name`` only on ``self``/``cls`` (or the module's own objects), never on another module's object."""
+    bad = []
+    for p in list((ROOT / "src").rglob("*.py")) + list((ROOT / "tests").rglob("*.py")):
+        tree = ast.parse(p.read_text())
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Attribute) and node.attr.startswith("_") and not node.attr.startswith("__"):
+                base = node.value
+                if isinstance(base, ast.Name) and base.id in ("self", "cls", "other"):
+                    continue
+                bad.append(f"{p.relative_to(ROOT)}:{node.lineno} reads .{node.attr}")
+    assert not bad, "\n".join(bad)
+
+
+def test_every_public_name_has_one_import_path():
+    """A class or function of bogietrack is reachable from exactly one public module:
+    its own, or the namespace package over the private module that defines it."""
+    homes = {}
+    for modname in _modules():
+        if not _is_public(modname):
+            continue
+        mod = importlib.import_module(modname)
+        for name, obj in vars(mod).items():
+            if name.startswith("_") or inspect.ismodule(obj):
+                continue
+            if not (inspect.isclass(obj) or inspect.isfunction(obj)):
+                continue
+            if not getattr(obj, "__module__", "").startswith("bogietrack"):
+                continue
+            defined = obj.__module__
+            rel = defined[len(modname):].lstrip(".") if defined.startswith(modname) else None
+            # the package's top level is the face of a few names (System, ParameterError, load)
+            ok = defined == modname or (not _is_public(defined) and (
+                modname == "bogietrack" or (rel is not None and rel.split(".")[0].startswith("_"))))
+            assert ok, f"{modname}.{name} re-exports {defined}.{obj.__qualname__}"
+            homes.setdefault(id(obj), set()).add(f"{modname}.{name}")
+    dup = [sorted(v) for v in homes.values() if len(v) > 1]
+    assert not dup, dup
+
+
+def test_namespaces_list_what_they_export():
+    for modname in _modules():
+        if not _is_public(modname):
+            continue
+        mod = importlib.import_module(modname)
+        assert hasattr(mod, "__all__"), f"{modname} has no __all__"
+        for name in mod.__all__:
+            assert hasattr(mod, name), f"{modname}.__all__ names a missing {name}"
+
+
+def test_import_has_no_side_effects():
+    code = ("import sys, bogietrack, bogietrack.cli;"
+            "import bogietrack.analysis, bogietrack.results, bogietrack.verification;"
+            "assert 'matplotlib' not in sys.modules, 'matplotlib imported';"
+            "assert 'numba' not in sys.modules, 'numba imported'")
+    subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_no_backend_change_in_library():
+    for p in SRC.rglob("*.py"):
+        text = p.read_text()
+        assert "matplotlib.use(" not in text and "plt.switch_backend" not in text, p.name
