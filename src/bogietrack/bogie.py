@@ -128,7 +128,42 @@ class SymmetryBlock(WWCount):
 
     def dynamic_stiffness(self, omega):
         """``Q^T D(omega) Q``."""
-        return self.Q.T @ self.asm.dynamic_stiffness(omega) @ self.Q
+        pairs = self._pairs()
+        if pairs is None:
+            return self.Q.T @ self.asm.dynamic_stiffness(omega) @ self.Q
+        parts = self.asm.dynamic_stiffness_parts(omega)
+        if parts is None:
+            return self._project(self.asm.dynamic_stiffness(omega))
+        R, G = parts
+        if G is None:
+            return self._project(R)
+        if getattr(self, "_G_proj", None) is None:
+            self._G_proj = self._project(G)
+        return self._project(R) + (1j * omega) * self._G_proj
+
+    def _project(self, D):
+        # every column of Q is a e_i + b e_j (the fore-aft bases): Q^T D Q by
+        # four gathers instead of two dense products
+        i, j, aa, ab, ba, bb = self._pairs()
+        Di, Dj = D[i], D[j]
+        return aa * Di[:, i] + ab * Di[:, j] + ba * Dj[:, i] + bb * Dj[:, j]
+
+    def _pairs(self):
+        """Gather indices and weights of ``Q[:, c] = a_c e_{i_c} + b_c e_{j_c}``, or None if Q is denser."""
+        if getattr(self, "_pair_cache", None) is None:
+            Q = np.asarray(self.Q)
+            nz = Q != 0
+            if Q.ndim != 2 or np.any(nz.sum(axis=0) > 2) or not np.all(nz.sum(axis=0) >= 1):
+                self._pair_cache = (None,)
+            else:
+                i = np.argmax(nz, axis=0)
+                j = Q.shape[0] - 1 - np.argmax(nz[::-1], axis=0)
+                cols = np.arange(Q.shape[1])
+                a = Q[i, cols]
+                b = np.where(j != i, Q[j, cols], 0.0)
+                self._pair_cache = (i, j, np.outer(a, a), np.outer(a, b), np.outer(b, a),
+                                    np.outer(b, b))
+        return None if len(self._pair_cache) == 1 else self._pair_cache
 
     def clamped_count(self, omega):
         """``J0`` of the class: half of the assembly's (one wheelset's members)."""

@@ -39,17 +39,17 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg
-import scipy.optimize
+from scipy.linalg.lapack import _compute_lwork
 
 from .errors import ParameterError, check_number
 from .members import (bending_member_clamped_count, bending_member_pole_factor,
-                      bending_member_stiffness, bending_shape_matrix,
+                      bending_member_stiffness, bending_members_stiffness, bending_shape_matrix,
                       torsion_member_clamped_count, torsion_member_stiffness,
                       torsion_shape_matrix)
 
 __all__ = [
     "bending_member_stiffness", "bending_member_clamped_count", "bending_shape_matrix",
-    "bending_member_pole_factor",
+    "bending_member_pole_factor", "bending_members_stiffness",
     "torsion_member_stiffness", "torsion_member_clamped_count", "torsion_shape_matrix",
     "negative_count", "DiscreteAttachment", "Assembly", "find_roots", "RootResult",
 ]
@@ -71,24 +71,68 @@ def negative_count(A):
     -------
     int
     """
+    return inertia_and_determinant(A)[0]
+
+
+_LWORK = {}
+
+
+def inertia_and_determinant(A):
+    """Negative count and determinant of a Hermitian matrix from one LDL^H factorisation.
+
+    The Bunch-Kaufman factorisation ``A = P L B L^H P^T`` (LAPACK ``?sytrf`` /
+    ``?hetrf``, lower, the routines and workspace of :func:`scipy.linalg.ldl`)
+    gives the inertia from the 1x1 and 2x2 blocks of ``B`` (Sylvester) and
+    ``det A = det B``.
+
+    Parameters
+    ----------
+    A : array_like, shape (n, n)
+        Real symmetric or complex Hermitian matrix.
+
+    Returns
+    -------
+    negative : int
+        Number of negative eigenvalues.
+    sign : float
+        Sign of ``det A`` (0 if singular).
+    logabs : float
+        ``log |det A|`` (``-inf`` if singular).
+    """
     A = np.asarray(A)
     herm = np.iscomplexobj(A)
-    _, B, _ = scipy.linalg.ldl(A, lower=True, hermitian=herm, check_finite=False)
-    n = B.shape[0]
-    neg, i = 0, 0
+    name = "hetrf" if herm else "sytrf"
+    n = A.shape[0]
+    key = (name, A.dtype.char, n)
+    solver, solver_lwork = scipy.linalg.get_lapack_funcs((name, name + "_lwork"), (A,))
+    if key not in _LWORK:
+        _LWORK[key] = _compute_lwork(solver_lwork, n, lower=1)
+    ldu, piv, info = solver(A, lwork=_LWORK[key], lower=1, overwrite_a=0)
+    if info < 0:
+        raise ValueError(f"{name.upper()} exited with the internal error code {info}")
+    d = ldu.diagonal().real.tolist()
+    sub = ldu.diagonal(-1).tolist()
+    piv = piv.tolist()
+    neg, sign, logabs, i = 0, 1.0, 0.0, 0
     while i < n:
-        if i + 1 < n and B[i + 1, i] != 0:
-            a, b, c = B[i, i].real, B[i + 1, i], B[i + 1, i + 1].real
-            det = a * c - abs(b) ** 2
+        if i + 1 < n and piv[i] < 0 and piv[i] == piv[i + 1]:
+            a, c = d[i], d[i + 1]
+            det = a * c - abs(sub[i]) ** 2
             if det < 0:
                 neg += 1
             elif a + c < 0:
                 neg += 2
             i += 2
         else:
-            neg += B[i, i].real < 0
+            det = d[i]
+            neg += det < 0
             i += 1
-    return int(neg)
+        if det == 0.0:
+            sign, logabs = 0.0, -math.inf
+        elif sign != 0.0:
+            sign = -sign if det < 0 else sign
+            logabs += math.log(abs(det))
+    return int(neg), sign, logabs
 
 
 # ----------------------------------------------------------------------------- assembly
@@ -253,16 +297,81 @@ class Assembly(WWCount):
     # -- exact dynamic stiffness
     def dynamic_stiffness(self, omega):
         """Assembled ``D(omega)`` (real symmetric or complex Hermitian)."""
+        parts = self.dynamic_stiffness_parts(omega)
+        if parts is not None:
+            R, G = parts
+            return R if G is None else R + (1j * omega) * G
         blocks = [c.dynamic_stiffness(omega) for c in self.components.values()]
-        atts = [a.dynamic_stiffness(omega) for a in self.attachments]
-        cplx = any(np.iscomplexobj(b) for b in blocks + atts)
-        D = np.zeros((self.ndof, self.ndof), dtype=complex if cplx else float)
+        Ka, Ma, Ga = self._attachment_matrices()
+        D = Ka - (omega * omega) * Ma
+        if Ga is not None:
+            D = D + (1j * omega) * Ga
+        if any(np.iscomplexobj(b) for b in blocks) and not np.iscomplexobj(D):
+            D = D.astype(complex)
         for (name, c), B in zip(self.components.items(), blocks):
             s = self.component_slice(name)
             D[s, s] += B
-        for idx, B in zip(self._att_idx, atts):
-            D[np.ix_(idx, idx)] += B
         return D
+
+    def dynamic_stiffness_parts(self, omega):
+        """``D(omega) = R(omega) + j omega G`` with real ``R`` and constant real skew ``G``.
+
+        Available when every component provides ``gyroscopic()`` (its ``Omega G``)
+        and a real dynamic stiffness without it (``real_dynamic_stiffness(omega)``,
+        or ``dynamic_stiffness`` when that is real); the imaginary part is then
+        linear in ``omega`` and assembled once.
+
+        Returns
+        -------
+        (R, G) or None
+            ``G`` is None for a real ``D``; None when a component does not
+            support the split.
+        """
+        if getattr(self, "_gyro_total", None) is None:
+            G = self._attachment_matrices()[2]
+            G = np.zeros((self.ndof, self.ndof)) if G is None else G.copy()
+            cplx = self._attachment_matrices()[2] is not None
+            for name, c in self.components.items():
+                if not hasattr(c, "gyroscopic"):
+                    self._gyro_total = (False, None)
+                    return None
+                s = self.component_slice(name)
+                G[s, s] += c.gyroscopic()
+                cplx = cplx or np.iscomplexobj(c.dynamic_stiffness(1.0))
+            self._gyro_total = (True, G if cplx else None)
+        ok, G = self._gyro_total
+        if not ok:
+            return None
+        Ka, Ma, _ = self._attachment_matrices()
+        R = Ka - (omega * omega) * Ma
+        for name, c in self.components.items():
+            f = getattr(c, "real_dynamic_stiffness", None)
+            B = f(omega) if f is not None else c.dynamic_stiffness(omega)
+            if np.iscomplexobj(B):
+                self._gyro_total = (False, None)
+                return None
+            s = self.component_slice(name)
+            R[s, s] += B
+        return R, G
+
+    def _attachment_matrices(self):
+        """``(K, M, G)`` of all attachments on the global DOFs (``G`` None if absent), cached.
+
+        The attachments are linear in ``omega`` (``K - omega^2 M + j omega G``), so
+        they are summed once instead of at every trial frequency.
+        """
+        if getattr(self, "_att_mats", None) is None:
+            K = np.zeros((self.ndof, self.ndof))
+            M, G = np.zeros_like(K), np.zeros_like(K)
+            for idx, a in zip(self._att_idx, self.attachments):
+                ix = np.ix_(idx, idx)
+                K[ix] += a.K
+                M[ix] += a.M
+                if a.G is not None:
+                    G[ix] += a.G
+            gyro = any(a.G is not None for a in self.attachments)
+            self._att_mats = (K, M, G if gyro else None)
+        return self._att_mats
 
     def clamped_count(self, omega):
         """``J0(omega)``: sum over the components (attachments are discrete)."""
@@ -390,8 +499,70 @@ class RootResult:
         return self.omega / (2 * math.pi)
 
 
+def _brent(f, xa, xb, fa, fb, xtol, rtol, maxiter):
+    """Brent's root finder on ``[xa, xb]`` with the end values ``fa, fb`` already known.
+
+    The algorithm and the stopping rule of :func:`scipy.optimize.brentq` (the
+    same steps for the same bracket); taking the end values avoids two
+    evaluations per root when the bracket comes from earlier samples.
+
+    Parameters
+    ----------
+    f : callable
+        ``f(x) -> float``.
+    xa, xb : float
+        Bracket, ``fa`` and ``fb`` of opposite sign (or one of them zero).
+    fa, fb : float
+        ``f(xa)``, ``f(xb)``.
+    xtol, rtol : float
+        The root is returned when the bracket is below ``xtol + rtol |x|``.
+    maxiter : int
+        Largest number of evaluations of ``f``.
+
+    Returns
+    -------
+    float
+    """
+    xpre, xcur, fpre, fcur = float(xa), float(xb), float(fa), float(fb)
+    if fpre == 0.0:
+        return xpre
+    if fcur == 0.0:
+        return xcur
+    if fpre * fcur > 0:
+        raise ValueError("f(xa) and f(xb) must have opposite signs")
+    xblk = fblk = spre = scur = 0.0
+    for _ in range(maxiter):
+        if fpre != 0.0 and fcur != 0.0 and (fpre < 0) != (fcur < 0):
+            xblk, fblk = xpre, fpre
+            spre = scur = xcur - xpre
+        if abs(fblk) < abs(fcur):
+            xpre, xcur, xblk = xcur, xblk, xcur
+            fpre, fcur, fblk = fcur, fblk, fcur
+        delta = 0.5 * (xtol + rtol * abs(xcur))
+        sbis = 0.5 * (xblk - xcur)
+        if fcur == 0.0 or abs(sbis) < delta:
+            return xcur
+        if abs(spre) > delta and abs(fcur) < abs(fpre):
+            if xpre == xblk:
+                stry = -fcur * (xcur - xpre) / (fcur - fpre)            # secant
+            else:
+                dpre = (fpre - fcur) / (xpre - xcur)
+                dblk = (fblk - fcur) / (xblk - xcur)
+                stry = -fcur * (fblk * dblk - fpre * dpre) / (dblk * dpre * (fblk - fpre))
+            if 2.0 * abs(stry) < min(abs(spre), 3.0 * abs(sbis) - delta):
+                spre, scur = scur, stry                                  # interpolation
+            else:
+                spre = scur = sbis                                      # bisection
+        else:
+            spre = scur = sbis
+        xpre, fpre = xcur, fcur
+        xcur += scur if abs(scur) > delta else (delta if sbis > 0 else -delta)
+        fcur = f(xcur)
+    raise RuntimeError(f"Brent's method did not converge in {maxiter} evaluations")
+
+
 def find_roots(system, omega_max, omega_min=None, rtol=1e-12, cluster_rtol=1e-9,
-               pole_band=1e-7):
+               pole_band=1e-7, cluster_width=1e-3):
     """Find every natural frequency of ``system`` in ``(omega_min, omega_max)``.
 
     Algorithm: Wittrick-Williams count ``J = J0 + s{D}`` (``system.count``) at
@@ -437,19 +608,26 @@ def find_roots(system, omega_max, omega_min=None, rtol=1e-12, cluster_rtol=1e-9,
                              high_open=True)
     nev = [0]
     cache = {}
+    s = system.scaling()
+    S = s[:, None] * s[None, :]
 
-    def J(w):
+    def count_det(w):
+        # J(w) and the sign and log|det| of the scaled D(w), one LDL^H factorisation
         if w not in cache:
             nev[0] += 1
-            cache[w] = system.count(w)
+            neg, sg, lg = inertia_and_determinant(system.dynamic_stiffness(w) * S)
+            cache[w] = (system.clamped_count(w) + neg, sg, lg)
         return cache[w]
 
-    s = system.scaling()
+    def J(w):
+        return count_det(w)[0]
 
-    def crossing(w, k):
+    def window(w, lo, hi):
+        # ascending eigenvalues lo..hi of the scaled D(w): one call gives the
+        # crossing functions of all roots of the interval still to be refined
         nev[0] += 1
-        D = system.dynamic_stiffness(w) * s[:, None] * s[None, :]
-        return scipy.linalg.eigh(D, eigvals_only=True, subset_by_index=[k, k])[0]
+        return scipy.linalg.eigh(system.dynamic_stiffness(w) * S, eigvals_only=True,
+                                 subset_by_index=[lo, hi], check_finite=False)
 
     def bisect_count(a, b, target):
         # fallback if the crossing eigenvalue does not bracket (never observed
@@ -461,6 +639,67 @@ def find_roots(system, omega_max, omega_min=None, rtol=1e-12, cluster_rtol=1e-9,
             else:
                 a = m
         return 0.5 * (a + b)
+
+    def refine(a, b, na, k, n):
+        # the n crossing functions e_{k+i}, i < n, of the pole-free interval [a, b]:
+        # sample them all on a grid, then solve each one from its tightest sign
+        # change with Brent's method; every sample also tightens the brackets of
+        # the roots not yet solved
+        pts = [a, b] + list(a + (b - a) * np.arange(1, n + 1) / (n + 1))
+        samples = {w: window(w, k, k + n - 1) for w in pts}
+        out = []
+        for i in range(n):
+            if not samples[a][i] > 0 > samples[b][i]:
+                out.append(bisect_count(a, b, na + i + 1))
+                continue
+            lo, hi = a, b
+            for w, e in samples.items():
+                if e[i] > 0 and w > lo:
+                    lo = w
+                elif e[i] < 0 and w < hi:
+                    hi = w
+
+            def f(w, i=i):
+                e = window(w, k + i, k + n - 1)
+                samples[w] = np.concatenate([np.full(i, np.nan), e])
+                return e[0]
+
+            out.append(_brent(f, lo, hi, samples[lo][i], samples[hi][i], xtol=rtol * a,
+                              rtol=4 * np.finfo(float).eps, maxiter=200))
+        return out
+
+    def isolate_and_solve(a, b, j0):
+        # bisect with the exact count until every root has an interval of its own
+        # (or a cluster of roots a relative cluster_width apart is left), then
+        # solve the determinant of D, which changes sign once in such an interval
+        # and has no kinks, by Brent's method; clusters by their eigenvalues
+        out = []
+        stack = [(a, b)]
+        while stack:
+            lo, hi = stack.pop()
+            n = J(hi) - J(lo)
+            if n == 0:
+                continue
+            if n == 1:
+                (_, sl, ll), (_, sh, lh) = count_det(lo), count_det(hi)
+                if sl * sh < 0:
+                    ref = 0.5 * (ll + lh)
+
+                    def f(w):
+                        _, sg, lg = count_det(w)
+                        return sg * math.exp(min(lg - ref, 700.0))
+
+                    out.append(_brent(f, lo, hi, sl * math.exp(min(ll - ref, 700.0)),
+                                      sh * math.exp(min(lh - ref, 700.0)),
+                                      xtol=rtol * lo, rtol=4 * np.finfo(float).eps, maxiter=200))
+                else:
+                    out.append(bisect_count(lo, hi, J(hi)))
+            elif hi - lo <= cluster_width * hi:
+                out += refine(lo, hi, J(lo), J(lo) - j0, n)
+            else:
+                mid = 0.5 * (lo + hi)
+                stack += [(mid, hi), (lo, mid)]
+        return out
 
     roots = []
     stack = [(omega_min, omega_max)]
@@ -474,14 +713,7 @@ def find_roots(system, omega_max, omega_min=None, rtol=1e-12, cluster_rtol=1e-9,
         if j0a == j0b:
             # no member pole in [a, b]: the sorted eigenvalue e_{s(a)+i} is continuous
             # and negative exactly after the (i+1)-th root -> one sign change each
-            k = na - j0a
-            for i in range(n):
-                if crossing(a, k + i) > 0 > crossing(b, k + i):
-                    r = scipy.optimize.brentq(crossing, a, b, args=(k + i,), xtol=rtol * a,
-                                              rtol=4 * np.finfo(float).eps, maxiter=200)
-                else:
-                    r = bisect_count(a, b, na + i + 1)
-                roots.append(r)
+            roots += isolate_and_solve(a, b, j0a)
             continue
         # locate the first member pole p in (a, b] from the analytic J0 (exact)
         lo, hi = a, b

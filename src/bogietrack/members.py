@@ -30,7 +30,7 @@ import numpy as np
 
 __all__ = [
     "bending_member_stiffness", "bending_member_clamped_count", "bending_shape_matrix",
-    "bending_member_pole_factor",
+    "bending_member_pole_factor", "bending_members_stiffness",
     "torsion_member_stiffness", "torsion_member_clamped_count", "torsion_shape_matrix",
 ]
 
@@ -132,6 +132,74 @@ def bending_member_stiffness(EI, rhoA, L, omega):
                      [k12, k22, -k14, k24],
                      [k13, -k14, k11, -k12],
                      [k14, k24, -k12, k22]])
+
+
+def bending_members_stiffness(EI, rhoA, L, omega):
+    """Exact dynamic stiffness of many uniform bending members at one frequency.
+
+    The vectorised form of :func:`bending_member_stiffness` (the same formulas,
+    branch by branch), used by the root search where the stiffness of every
+    member of a wheelset is needed at each trial frequency.
+
+    Parameters
+    ----------
+    EI, rhoA, L : ndarray, shape (m,)
+        Bending stiffness (N m^2), mass per unit length (kg/m) and length (m)
+        of each member.
+    omega : float
+        Circular frequency (rad/s), >= 0.
+
+    Returns
+    -------
+    ndarray, shape (m, 4, 4)
+        ``out[e]`` equals ``bending_member_stiffness(EI[e], rhoA[e], L[e], omega)``
+        to round-off.
+    """
+    EI, rhoA, L = (np.asarray(a, dtype=float) for a in (EI, rhoA, L))
+    lam = (omega * omega * rhoA / EI) ** 0.25 * L
+    ser = lam <= _SERIES_LIMIT
+    if ser.all():
+        d4, q11, q12, q22, q13, q14, q24 = _series_quotients(lam)
+    elif not ser.any():
+        d4, q11, q12, q22, q13, q14, q24 = _exp_quotients(lam)
+    else:
+        d4, q11, q12, q22, q13, q14, q24 = np.empty((7, lam.size))
+        for part, fun in ((ser, _series_quotients), (~ser, _exp_quotients)):
+            d4[part], q11[part], q12[part], q22[part], q13[part], q14[part], q24[part] = \
+                fun(lam[part])
+    k11 = EI / L ** 3 * q11 / d4
+    k12 = EI / L ** 2 * q12 / d4
+    k13 = -EI / L ** 3 * q13 / d4
+    k14 = EI / L ** 2 * q14 / d4
+    k22 = EI / L * q22 / d4
+    k24 = EI / L * q24 / d4
+    return np.array([[k11, k12, k13, k14],
+                     [k12, k22, -k14, k24],
+                     [k13, -k14, k11, -k12],
+                     [k14, k24, -k12, k22]]).transpose(2, 0, 1)
+
+
+_SERIES_COEFFS = np.array([_M4 * _INVFACT[1], _M4 * _INVFACT[2], _M4 * _INVFACT[3],
+                           _INVFACT[1], _INVFACT[2], _INVFACT[3]]).T
+_SERIES_SCALE = np.array([2.0, 2.0, 4.0, 2.0, 2.0, 2.0])
+
+
+def _series_quotients(lam):
+    """``delta/lam^4`` and the numerators over their powers of lam (series branch), arrays."""
+    P = (lam ** 4)[:, None] ** np.arange(_NTERMS)[None, :]
+    d4 = -(P[:, :-1] @ (_M4[1:] * _INVFACT[0, 1:]))
+    q = (P @ _SERIES_COEFFS) * _SERIES_SCALE
+    return (d4,) + tuple(q.T)
+
+
+def _exp_quotients(x):
+    """As :func:`_series_quotients` for ``lam > 2`` (scaled trigonometric-hyperbolic form)."""
+    t = np.exp(-x)
+    c, s = np.cos(x), np.sin(x)
+    ch, sh = 1.0 + t * t, 1.0 - t * t
+    x2, x3 = x ** 2, x ** 3
+    return (2.0 * t - c * ch, (c * sh + s * ch) * x3, (s * sh) * x2, (s * ch - c * sh) * x,
+            (2.0 * t * s + sh) * x3, (ch - 2.0 * t * c) * x2, (sh - 2.0 * t * s) * x)
 
 
 def bending_member_pole_factor(EI, rhoA, L, omega):

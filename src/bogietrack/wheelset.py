@@ -34,7 +34,8 @@ import numpy as np
 
 from .eigen import (Assembly, DiscreteAttachment, bending_member_clamped_count,
                     bending_member_pole_factor,
-                    bending_member_stiffness, bending_shape_matrix, find_roots,
+                    bending_member_stiffness, bending_members_stiffness,
+                    bending_shape_matrix, find_roots,
                     torsion_member_clamped_count, torsion_member_stiffness,
                     torsion_shape_matrix)
 from .errors import ParameterError, check_number
@@ -301,15 +302,30 @@ class WheelsetModel:
         supports.  Real symmetric for ``Omega = 0``, complex Hermitian otherwise.
         """
         D = self.bending_K_discrete - omega * omega * self.bending_M_discrete
-        for m in self.members:
-            Ke = bending_member_stiffness(m.EI, m.rhoA, m.L, omega)
-            for off in (0, 2):
-                idx = np.array([4 * m.n0 + off, 4 * m.n0 + off + 1,
-                                4 * m.n0 + 4 + off, 4 * m.n0 + 5 + off])
-                D[np.ix_(idx, idx)] += Ke
+        flat, EI, rhoA, L = self._bending_scatter()
+        Ke = bending_members_stiffness(EI, rhoA, L, omega)      # (members, 4, 4)
+        n = self.n_bending
+        # both planes of every member summed into D in one pass (shared nodes add up)
+        D += np.bincount(flat, np.concatenate([Ke.ravel(), Ke.ravel()]),
+                         minlength=n * n).reshape(n, n)
         if Omega != 0.0:
             D = D + 1j * omega * Omega * self.bending_G
         return D
+
+    def _bending_scatter(self):
+        """Flat indices of the member stiffness entries in ``D`` (both planes) and member data."""
+        if getattr(self, "_scatter", None) is None:
+            n = self.n_bending
+            flat = []
+            for off in (0, 2):
+                for m in self.members:
+                    idx = np.array([4 * m.n0 + off, 4 * m.n0 + off + 1,
+                                    4 * m.n0 + 4 + off, 4 * m.n0 + 5 + off])
+                    flat.append((idx[:, None] * n + idx[None, :]).ravel())
+            self._scatter = (np.concatenate(flat), np.array([m.EI for m in self.members]),
+                             np.array([m.rhoA for m in self.members]),
+                             np.array([m.L for m in self.members]))
+        return self._scatter
 
     def bending_clamped_count(self, omega):
         """``J0``: clamped-clamped member frequencies below omega, both planes."""
@@ -473,6 +489,10 @@ class _BendingComponent:
 
     def dynamic_stiffness(self, omega):
         return self.model.bending_dynamic_stiffness(omega, self.Omega)
+
+    def real_dynamic_stiffness(self, omega):
+        """``D`` without the gyroscopic part ``j omega Omega G`` (see :meth:`gyroscopic`)."""
+        return self.model.bending_dynamic_stiffness(omega, 0.0)
 
     def clamped_count(self, omega):
         return self.model.bending_clamped_count(omega)
