@@ -37,6 +37,7 @@ the wheelset motion relative to the frame, and the whirl.
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -50,6 +51,7 @@ from .mode_characters import (PAPER_CHARACTERS, PAPER_HARD_120_8, _phase_align, 
                               characterise, describe, match_paper_modes)
 from .modes import Mode, _gyro, _ModeData, _whirl, finish_vector, mass_gram_schmidt
 from .params import Bogie, Track
+from .threads import limited
 from .track import DOF_NAMES, TrackModel
 from .wheelset import WheelsetModel
 
@@ -365,6 +367,61 @@ def _polish(modes, block, md):
     return out
 
 
+def _whirl_rows(block, asm, roots, md):
+    """``(omega, whirl)`` of the roots of one block, from the null vectors only.
+
+    The whirl sense does not depend on the phase or the scale of a vector, so
+    the normalisation of :func:`_modes_from_block` (quadrature products) is not
+    needed; multiple roots are still mass-orthogonalised first.
+    """
+    spinning = bool(np.any(_gyro(asm) != 0))
+    out = []
+    om, mult = roots.omega, roots.multiplicity
+    i = 0
+    while i < len(om):
+        m = int(mult[i])
+        w = float(np.mean(om[i:i + m]))
+        X = block.null_vectors(w, m)
+        if m > 1:
+            X = mass_gram_schmidt(md, X, w)
+        for a in range(m):
+            x = X[:, a]
+            j = int(np.argmax(np.abs(x)))
+            x = x * (np.abs(x[j]) / x[j])
+            out.append((w, _whirl_or_planar(asm, x) if spinning else None))
+        i += m
+    return out
+
+
+@limited
+def _campbell_rows(model, Omegas, f_max, f_min):
+    """Rows ``[(f_hz, whirl, symmetry), ...]`` of the Campbell diagram for some spins.
+
+    Module-level so that worker processes can run it; each spin after the
+    first starts from the (linearly extrapolated) roots of the previous ones.
+    """
+    rows, hist = [], []
+    for Om in Omegas:
+        guesses = None
+        if len(hist) >= 2 and hist[-1][0] != hist[-2][0] and all(
+                len(hist[-1][1][k]) == len(hist[-2][1][k]) for k in hist[-1][1]):
+            (o1, r1), (o2, r2) = hist[-2], hist[-1]
+            t = (Om - o2) / (o2 - o1)
+            guesses = {k: r2[k] + t * (r2[k] - r1[k]) for k in r2}
+        elif hist:
+            guesses = hist[-1][1]
+        asm, blocks = model.bending_roots(f_max, float(Om), f_min, guesses=guesses)
+        md = _ModeData(asm)
+        row = []
+        for label, (blk, roots) in blocks.items():
+            for w, whirl in _whirl_rows(blk, asm, roots, md):
+                row.append((w / (2 * math.pi), whirl, label))
+        row.sort()
+        rows.append(row)
+        hist.append((float(Om), {k: r.omega for k, (_, r) in blocks.items()}))
+    return rows
+
+
 class BogieModel:
     """The bogie-track system of Sec. 3.1 for the natural-vibration analyses.
 
@@ -418,7 +475,8 @@ class BogieModel:
             "Omega", Omega, low=-1e4, high=1e4)), track=self.track_block, hertz=self.hertz,
             components=components)
 
-    def bending_roots(self, f_max=250.0, Omega=0.0, f_min=None):
+    @limited
+    def bending_roots(self, f_max=250.0, Omega=0.0, f_min=None, guesses=None):
         """Natural frequencies of both symmetry classes.
 
         Parameters
@@ -429,6 +487,10 @@ class BogieModel:
             Spin (rad/s).
         f_min : float, optional
             Lower frequency (Hz), default ``1e-4 f_max``.
+        guesses : dict, optional
+            ``{"in-phase": omegas, "anti-phase": omegas}`` (rad/s), expected roots
+            of each class (e.g. at a neighbouring spin), see
+            :func:`bogietrack.eigen.find_roots`; they only speed the search up.
 
         Returns
         -------
@@ -444,9 +506,11 @@ class BogieModel:
         out = {}
         for label, Q in (("in-phase", Qi), ("anti-phase", Qa)):
             blk = SymmetryBlock(asm, Q)
-            out[label] = (blk, find_roots(blk, 2 * math.pi * f_max, wmin))
+            out[label] = (blk, find_roots(blk, 2 * math.pi * f_max, wmin,
+                                          guesses=(guesses or {}).get(label)))
         return asm, out
 
+    @limited
     def bending(self, f_max=250.0, Omega=0.0, f_min=None):
         """Bending natural modes with their characters, ascending (Sec. 4.1, Figs. 6a, b).
 
@@ -481,8 +545,13 @@ class BogieModel:
         self.assembly = asm
         return out
 
-    def campbell(self, Omegas=np.linspace(0.0, 250.0, 26), f_max=250.0, f_min=None):
+    @limited
+    def campbell(self, Omegas=np.linspace(0.0, 250.0, 26), f_max=250.0, f_min=None, workers=None):
         """Campbell diagram of the bending frequencies, Omega = 0-250 rad/s.
+
+        Each spin after the first starts its root search at the roots of the
+        previous spins (extrapolated linearly), which brackets most roots
+        tightly; the exact count still certifies every root.
 
         Parameters
         ----------
@@ -490,6 +559,10 @@ class BogieModel:
             Spin values (rad/s).
         f_max, f_min : float
             Frequency range (Hz).
+        workers : int, optional
+            Processes to share the spins among: ``None`` or 1 computes them in
+            this process, ``-1`` uses every core (``os.cpu_count()``).  The
+            result does not depend on it (beyond the root tolerance).
 
         Returns
         -------
@@ -497,22 +570,31 @@ class BogieModel:
             ``{"omega_rad_s": [...], "f_hz": [[...], ...], "whirl": [[...], ...],
             "symmetry": [[...], ...]}`` (one list per Omega).
         """
+        Omegas = [float(check_number("Omegas", Om, low=-1e4, high=1e4)) for Om in Omegas]
+        if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int)
+                                    or workers == 0 or workers < -1):
+            raise ParameterError("workers", workers, "a positive integer, -1 (every core) or None")
+        n = 1 if workers is None else (os.cpu_count() or 1) if workers == -1 else workers
+        n = max(1, min(n, len(Omegas)))
+        if n == 1:
+            rows = _campbell_rows(self, Omegas, f_max, f_min)
+        else:
+            import concurrent.futures
+
+            chunks = [list(c) for c in np.array_split(np.asarray(Omegas), n)]
+            with concurrent.futures.ProcessPoolExecutor(max_workers=n) as pool:
+                parts = pool.map(_campbell_rows, [self] * n, chunks, [f_max] * n, [f_min] * n)
+                rows = [r for part in parts for r in part]
         res = {"omega_rad_s": [], "f_hz": [], "whirl": [], "symmetry": []}
-        for Om in Omegas:
-            asm, blocks = self.bending_roots(f_max, float(Om), f_min)
-            md = _ModeData(asm)
-            row = []
-            for label, (blk, roots) in blocks.items():
-                for m in _modes_from_block(blk, asm, roots, md):
-                    row.append((m.hz, m.whirl, label))
-            row.sort()
-            res["omega_rad_s"].append(float(Om))
+        for Om, row in zip(Omegas, rows):
+            res["omega_rad_s"].append(Om)
             res["f_hz"].append([r[0] for r in row])
             res["whirl"].append([r[1] for r in row])
             res["symmetry"].append([r[2] for r in row])
         return res
 
     # -- torsion
+    @limited
     def torsion(self, f_max=1300.0, bogie=True, f_min=None):
         """Torsional natural modes, (3.4)_3, _8, _11 (Fig. 7).
 

@@ -42,6 +42,7 @@ import scipy.linalg
 from scipy.linalg.lapack import _compute_lwork
 
 from .errors import ParameterError, check_number
+from .threads import limited
 from .members import (bending_member_clamped_count, bending_member_pole_factor,
                       bending_member_stiffness, bending_members_stiffness, bending_shape_matrix,
                       torsion_member_clamped_count, torsion_member_stiffness,
@@ -75,6 +76,7 @@ def negative_count(A):
 
 
 _LWORK = {}
+_GUESS_BAND = 2e-3   # relative half-width of the first brackets around guessed roots
 
 
 def inertia_and_determinant(A):
@@ -561,21 +563,27 @@ def _brent(f, xa, xb, fa, fb, xtol, rtol, maxiter):
     raise RuntimeError(f"Brent's method did not converge in {maxiter} evaluations")
 
 
+@limited
 def find_roots(system, omega_max, omega_min=None, rtol=1e-12, cluster_rtol=1e-9,
-               pole_band=1e-7, cluster_width=1e-3):
+               pole_band=1e-7, cluster_width=1e-3, guesses=None):
     """Find every natural frequency of ``system`` in ``(omega_min, omega_max)``.
 
-    Algorithm: Wittrick-Williams count ``J = J0 + s{D}`` (``system.count``) at
-    the interval ends; intervals are bisected until they contain no member pole
-    (``J0(a) = J0(b)``).  In such an interval with ``n = J(b) - J(a)`` roots the
-    ascending eigenvalues ``e_k(omega)`` of the scaled ``D`` are continuous and,
+    Algorithm: Wittrick-Williams count ``J = J0 + s{D}`` at the interval ends;
+    intervals are bisected until they contain no member pole (``J0(a) = J0(b)``).
+    In such an interval the count is bisected further until every root has an
+    interval of its own; there the determinant of the scaled ``D`` (a smooth
+    function without poles inside) changes sign exactly once and is solved with
+    Brent's method.  Count and determinant come from the same LDL^H
+    factorisation (:func:`inertia_and_determinant`).  Roots that stay together
+    in an interval narrower than ``cluster_width`` (exact doubles, u/w at
+    Omega = 0, and very close pairs) are solved on the ascending eigenvalues
+    ``e_k(omega)`` of the scaled ``D`` instead: they are continuous and,
     because every zero crossing is downward (docs/wheelset.md), ``e_{s(a)+i}``
-    is negative exactly after the (i+1)-th root: each of these ``n`` functions
-    has one sign change in ``[a, b]`` and is solved with Brent's method.  Close
-    roots (in-/anti-phase pairs) and exact doubles (u/w at Omega = 0) are thus
-    found to full precision; roots closer than ``cluster_rtol`` are merged and
-    reported with their multiplicity.  No root can be missed and no member pole
-    can be reported as a root, because the count is exact.
+    is negative exactly after the (i+1)-th root, so each has one sign change.
+    Roots closer than ``cluster_rtol`` are merged and reported with their
+    multiplicity.  No root can be missed and no member pole can be reported as
+    a root, because the count is exact; ``guesses`` only choose where the
+    count is evaluated first.
 
     Parameters
     ----------
@@ -596,6 +604,14 @@ def find_roots(system, omega_max, omega_min=None, rtol=1e-12, cluster_rtol=1e-9,
         there are counted exactly; they coincide with the pole when a member's
         clamped mode is a system mode (e.g. a uniform shaft cut into equal
         members), otherwise they are at most ``pole_band`` from it.
+    cluster_width : float
+        Relative width below which an interval that still holds several roots
+        is solved on the eigenvalues instead of being bisected further.
+    guesses : array_like, optional
+        Expected roots (rad/s), e.g. those of a neighbouring spin in a Campbell
+        diagram: the count is evaluated first at ``g (1 -+ guess_band)`` around
+        each, which brackets a root that moved less than that tightly.  The
+        result does not depend on them beyond the tolerance.
 
     Returns
     -------
@@ -668,13 +684,19 @@ def find_roots(system, omega_max, omega_min=None, rtol=1e-12, cluster_rtol=1e-9,
                               rtol=4 * np.finfo(float).eps, maxiter=200))
         return out
 
+    hints = np.sort(np.asarray([] if guesses is None else guesses, dtype=float).ravel())
+
     def isolate_and_solve(a, b, j0):
         # bisect with the exact count until every root has an interval of its own
         # (or a cluster of roots a relative cluster_width apart is left), then
         # solve the determinant of D, which changes sign once in such an interval
         # and has no kinks, by Brent's method; clusters by their eigenvalues
         out = []
-        stack = [(a, b)]
+        g = hints[(hints > a) & (hints < b)]
+        cuts = np.concatenate([g * (1.0 - _GUESS_BAND), g * (1.0 + _GUESS_BAND)])
+        cuts = np.unique(cuts[(cuts > a) & (cuts < b)])
+        edges = [a] + cuts.tolist() + [b]
+        stack = list(zip(edges[:-1], edges[1:]))[::-1]
         while stack:
             lo, hi = stack.pop()
             n = J(hi) - J(lo)

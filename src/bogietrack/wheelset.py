@@ -421,15 +421,40 @@ class WheelsetModel:
         ``sv = sqrt(w EI) [U'', W'']`` at 24 Gauss points per member, so that
         ``int rhoA conj(U_a) U_b dy + (W) = sum conj(mv_a) mv_b``.
         """
-        ga, gw = _GAUSS
-        mv, sv = [], []
-        for m in self.members:
-            yq = m.y0 + 0.5 * m.L * (ga + 1.0)
-            wq = 0.5 * m.L * gw
-            U, W = self.bending_shape(x, omega, yq, 2)
-            mv += [np.sqrt(wq * m.rhoA) * U[0], np.sqrt(wq * m.rhoA) * W[0]]
-            sv += [np.sqrt(wq * m.EI) * U[2], np.sqrt(wq * m.EI) * W[2]]
-        return np.concatenate(mv), np.concatenate(sv)
+        Nm, Ns, iu, iw = self._bending_quadrature_operators(omega)
+        x = np.asarray(x)
+        xu, xw = x[iu], x[iw]                     # (members, 4) end values per plane
+        mv = np.stack([np.einsum("mqk,mk->mq", Nm, xu), np.einsum("mqk,mk->mq", Nm, xw)], 1)
+        sv = np.stack([np.einsum("mqk,mk->mq", Ns, xu), np.einsum("mqk,mk->mq", Ns, xw)], 1)
+        return mv.ravel(), sv.ravel()
+
+    def _bending_quadrature_operators(self, omega):
+        """Weighted shape functions at the Gauss points for :meth:`bending_quadrature`.
+
+        ``Nm[e] = sqrt(w rhoA) N(y_q)``, ``Ns[e] = sqrt(w EI) N''(y_q)`` per member
+        ``e`` and the indices of its end values in the bending vector (u and w
+        planes).  They depend on ``omega`` only and are kept for the last few
+        frequencies: the products of the modes of one root reuse them.
+        """
+        cache = self.__dict__.setdefault("_quad_ops", {})
+        ops = cache.get(omega)
+        if ops is None:
+            ga, gw = _GAUSS
+            Nm, Ns, iu, iw = [], [], [], []
+            for m in self.members:
+                yq = m.y0 + 0.5 * m.L * (ga + 1.0)
+                wq = 0.5 * m.L * gw
+                N = bending_shape_matrix(m.EI, m.rhoA, m.L, omega, yq - m.y0, 2)
+                Nm.append(np.sqrt(wq * m.rhoA)[:, None] * N[0])
+                Ns.append(np.sqrt(wq * m.EI)[:, None] * N[2])
+                b = 4 * m.n0
+                iu.append([b, b + 1, b + 4, b + 5])
+                iw.append([b + 2, b + 3, b + 6, b + 7])
+            ops = (np.array(Nm), np.array(Ns), np.array(iu), np.array(iw))
+            if len(cache) >= 256:
+                cache.pop(next(iter(cache)))
+            cache[omega] = ops
+        return ops
 
     def torsion_quadrature(self, x, omega):
         """As :meth:`bending_quadrature` for torsion: ``sqrt(w rhoJ) Theta``, ``sqrt(w GJ) Theta'``."""

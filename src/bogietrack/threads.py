@@ -1,0 +1,143 @@
+"""BLAS threads around the small dense work of bogietrack.
+
+The matrices of this library are small (tens to a couple of hundred rows) and
+are factorised thousands of times (the Wittrick-Williams root search, the modal
+FRF, the time simulation).  A multithreaded BLAS (OpenBLAS, MKL) only adds
+thread start-up and contention at this size; on a 2-core machine the default
+threads made ``bogietrack modes`` about 10x slower than one thread.  The
+library therefore runs its own routines with **one BLAS thread** and gives the
+caller's setting back when they return (:func:`limit_blas`, with
+`threadpoolctl <https://github.com/joblib/threadpoolctl>`_).  Where more cores
+help, bogietrack uses processes instead (``workers=`` of
+:meth:`bogietrack.bogie.BogieModel.campbell`).
+
+What a user may set
+-------------------
+``BOGIETRACK_BLAS_THREADS`` (environment variable) or :func:`set_blas_threads`:
+
+* ``1`` (default): one BLAS thread inside bogietrack's routines;
+* an integer ``n > 1``: at most ``n`` threads there (large custom models);
+* ``none``: bogietrack leaves the BLAS threads alone (the environment's
+  ``OPENBLAS_NUM_THREADS`` / ``OMP_NUM_THREADS`` or the library default apply).
+
+Outside bogietrack's routines the caller's own setting is never changed.  The
+finite-element reference model (:mod:`bogietrack.fem`), whose matrices have
+hundreds to thousands of rows, is not limited.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import functools
+import os
+import threading
+
+from .errors import ParameterError
+
+__all__ = ["ENV_VAR", "blas_threads", "set_blas_threads", "limit_blas", "limited"]
+
+ENV_VAR = "BOGIETRACK_BLAS_THREADS"
+_UNSET = object()
+_setting = _UNSET
+_state = threading.local()
+_controller = None
+
+
+def _parse(value, what):
+    if value is None:
+        return None
+    if isinstance(value, str):
+        v = value.strip().lower()
+        if v in ("none", "off", "unlimited", "auto"):
+            return None
+        try:
+            value = int(v)
+        except ValueError:
+            raise ParameterError(what, value, "a positive integer or 'none'") from None
+    if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+        raise ParameterError(what, value, "a positive integer or None")
+    return int(value)
+
+
+def blas_threads():
+    """BLAS thread limit that bogietrack's routines run with.
+
+    Returns
+    -------
+    int or None
+        The value of :func:`set_blas_threads` if it was called, otherwise that of
+        the environment variable ``BOGIETRACK_BLAS_THREADS`` (default 1);
+        ``None``: no limit, the caller's setting applies.
+    """
+    if _setting is not _UNSET:
+        return _setting
+    return _parse(os.environ.get(ENV_VAR, "1"), ENV_VAR)
+
+
+def set_blas_threads(n):
+    """Set the BLAS thread limit of bogietrack's routines for this process.
+
+    Parameters
+    ----------
+    n : int or None or str
+        Threads (``>= 1``); ``None`` or ``"none"`` leaves the BLAS threads
+        alone.  Overrides ``BOGIETRACK_BLAS_THREADS``.
+
+    Returns
+    -------
+    int or None
+        The previous limit.
+    """
+    global _setting
+    old = blas_threads()
+    _setting = _parse(n, "blas threads")
+    return old
+
+
+def _get_controller():
+    global _controller
+    if _controller is None:
+        try:
+            from threadpoolctl import ThreadpoolController
+        except ImportError:          # pragma: no cover - threadpoolctl is a dependency
+            _controller = False
+        else:
+            _controller = ThreadpoolController()
+    return _controller
+
+
+@contextlib.contextmanager
+def limit_blas(n=_UNSET):
+    """Context manager: run the block with the BLAS thread limit, then restore.
+
+    Nested uses inside the library cost nothing: only the outermost one changes
+    the thread pools.
+
+    Parameters
+    ----------
+    n : int or None, optional
+        Limit for this block; default :func:`blas_threads`.
+    """
+    limit = blas_threads() if n is _UNSET else _parse(n, "blas threads")
+    depth = getattr(_state, "depth", 0)
+    ctl = _get_controller() if limit is not None and depth == 0 else None
+    _state.depth = depth + 1
+    try:
+        if ctl:
+            with ctl.limit(limits=limit, user_api="blas"):
+                yield
+        else:
+            yield
+    finally:
+        _state.depth = depth
+
+
+def limited(func):
+    """Decorator: run ``func`` inside :func:`limit_blas`."""
+
+    @functools.wraps(func)
+    def wrapper(*args, **kwargs):
+        with limit_blas():
+            return func(*args, **kwargs)
+
+    return wrapper
