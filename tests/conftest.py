@@ -1,11 +1,6 @@
 """Test configuration.
 
-The matrices of this library are small (tens to a few hundred rows); a
-multithreaded BLAS only adds thread start-up and contention on a 2-core CI
-machine (observed 50x slower eigen-solves), so tests use one BLAS thread.
+No BLAS thread setting here: the library runs its small dense work with one
+BLAS thread by itself and restores the caller's setting afterwards
+(bogietrack.threads, docs/performance.md).
 """
-
-import os
-
-for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ.setdefault(_var, "1")

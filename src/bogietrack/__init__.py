@@ -13,7 +13,8 @@ Examples
 from . import presets
 from .errors import ParameterError
 from .system import System
+from .threads import blas_threads, set_blas_threads
 
 __version__ = "0.1.0"
 
-__all__ = ["ParameterError", "System", "presets", "__version__"]
+__all__ = ["ParameterError", "System", "blas_threads", "presets", "set_blas_threads", "__version__"]

@@ -408,8 +408,11 @@ def main(argv=None):
     if not getattr(args, "func", None):
         parser.print_help()
         return 2
+    from .threads import limit_blas
+
     try:
-        args.func(args)
+        with limit_blas():
+            args.func(args)
     except ParameterError as exc:
         print(f"bogietrack: error: {exc}", file=sys.stderr)
         return 2

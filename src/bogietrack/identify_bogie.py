@@ -34,6 +34,7 @@ from scipy.optimize import least_squares
 
 from .bogie import PAPER_CHARACTERS, PAPER_HARD_120_8, BogieModel, match_paper_modes
 from .errors import ParameterError, check_number
+from .threads import limited
 
 __all__ = ["PARAMETERS", "IDENTIFIED_TAG", "apply_parameters", "paper_mode_frequencies",
            "identify_bogie", "write_preset", "residual_table"]
@@ -163,6 +164,7 @@ def _residuals(logp, bogie, track, Omega, names, logp0, f_max):
     return np.r_[r, _PRIOR * (np.asarray(logp) - logp0)]
 
 
+@limited
 def identify_bogie(bogie, track, *, Omega=120.8, parameters=None, max_nfev=60, f_max=110.0):
     """Identify the bogie numbers so that the model gives the paper's f1-f12 (Sec. 4.1).
 

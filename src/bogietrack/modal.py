@@ -44,6 +44,7 @@ from .kalker import kalker_coefficients
 from .modes import Mode, _gyro, _ModeData
 from .params import Bogie, Track
 from .peaks import _check_freqs
+from .threads import limited
 from .track import DOF_NAMES, TrackModel
 
 __all__ = ["ModalModel", "creep_damping_coefficient", "discrete_damping"]
@@ -154,6 +155,7 @@ class ModalModel:
     (29, 4)
     """
 
+    @limited
     def __init__(self, bogie, track, *, v0=55.6, f_max=1300.0, Omega=None, creep=True):
         if not isinstance(bogie, Bogie):
             raise ParameterError("bogie", type(bogie).__name__, "a bogietrack Bogie")
@@ -269,6 +271,7 @@ class ModalModel:
         """``H(omega) = K_0 - omega^2 M + j omega (C_0 + C_g)`` (complex form of (3.16))."""
         return self.K - omega ** 2 * self.M + 1j * omega * (self.C + self.G)
 
+    @limited
     def receptance(self, freqs, force, response):
         """Complex receptance between physical DOFs by the modal series (3.14)-(3.16).
 

@@ -15,6 +15,7 @@ from . import reference
 from .errors import ParameterError, check_number
 from .params import Bogie, Track
 from .results import TrackResult
+from .threads import limited
 from .track import TrackModel
 
 __all__ = ["System", "track_result", "DEFAULT_FREQS"]
@@ -198,6 +199,7 @@ class System:
         """
         return track_result(self.track, self.bogie.frame.half_wheelbase, freqs, with_reference)
 
+    @limited
     def modes(self, f_max=250.0, Omega=None, torsion_f_max=1300.0, campbell=None):
         """Natural vibrations of the bogie on this track, Sec. 3.1 and 4.1 (Figs. 6, 7).
 
@@ -228,6 +230,7 @@ class System:
         return modes_result(self.bogie, self.track, Omega=Om, f_max=f_max, torsion_f_max=torsion_f_max,
                             campbell=campbell)
 
+    @limited
     def modal_model(self, f_max=2000.0, Omega=None, creep=True):
         """Linear modal equations (3.13) of the bogie on this track.
 
@@ -250,6 +253,7 @@ class System:
 
         return ModalModel(self.bogie, self.track, v0=self.v0, f_max=f_max, Omega=Omega, creep=creep)
 
+    @limited
     def frf(self, freqs=None, wheel="ws1/wheel1", f_max=2000.0, residual=True, formula="complex"):
         """Frequency response to a unit vertical wheel-rail force pair, (3.14)-(3.17), Fig. 8.
 
@@ -297,6 +301,7 @@ class System:
 
         return Simulation(self.modal_model(f_max=f_max), **options)
 
+    @limited
     def simulate(self, t_end=0.3, f_max=2000.0, run=None, **options):
         """Run the simulation of :meth:`simulation` from rest to ``t_end`` (s).
 

@@ -97,6 +97,9 @@ def set_blas_threads(n):
 def _get_controller():
     global _controller
     if _controller is None:
+        import numpy  # noqa: F401  the BLAS of numpy and of scipy must be loaded
+        import scipy.linalg  # noqa: F401  before the thread pools are looked up
+
         try:
             from threadpoolctl import ThreadpoolController
         except ImportError:          # pragma: no cover - threadpoolctl is a dependency

@@ -1,0 +1,67 @@
+"""BLAS threads: one inside the library's routines, the user's own setting outside."""
+
+import pytest
+from threadpoolctl import threadpool_info, threadpool_limits
+
+import bogietrack as bt
+from bogietrack import eigen, threads
+
+
+def _blas_threads():
+    return sorted((i["filepath"], i["num_threads"]) for i in threadpool_info()
+                  if i["user_api"] == "blas")
+
+
+@pytest.fixture
+def spy(monkeypatch):
+    """Record the BLAS thread counts seen inside the root search."""
+    seen = []
+    orig = eigen.inertia_and_determinant
+
+    def wrapped(A):
+        seen.append({n for _, n in _blas_threads()})
+        return orig(A)
+
+    monkeypatch.setattr(eigen, "inertia_and_determinant", wrapped)
+    return seen
+
+
+def test_modes_restore_user_setting_and_use_one_thread_inside(spy):
+    system = bt.System(bt.presets.bogie("25ANa"), bt.presets.track("hard"))
+    with threadpool_limits(limits=3, user_api="blas"):
+        before = _blas_threads()
+        assert {n for _, n in before} == {3}
+        system.modes(f_max=30.0, torsion_f_max=300.0)
+        assert _blas_threads() == before          # the user's setting, unchanged
+    assert spy and all(s == {1} for s in spy)    # one thread inside the library
+
+
+def test_setting_more_threads_or_none(spy):
+    bm = bt.System(bt.presets.bogie("25ANa"), bt.presets.track("hard"))
+    old = bt.set_blas_threads(2)
+    try:
+        with threadpool_limits(limits=3, user_api="blas"):
+            bm.modes(f_max=20.0, torsion_f_max=200.0)
+            assert spy and all(s == {2} for s in spy)
+            spy.clear()
+            bt.set_blas_threads(None)               # leave the threads alone
+            assert bt.blas_threads() is None
+            bm.modes(f_max=20.0, torsion_f_max=200.0)
+            assert spy and all(s == {3} for s in spy)
+    finally:
+        bt.set_blas_threads(old)
+
+
+def test_environment_variable(monkeypatch):
+    monkeypatch.setattr(threads, "_setting", threads._UNSET)
+    monkeypatch.delenv(threads.ENV_VAR, raising=False)
+    assert bt.blas_threads() == 1
+    monkeypatch.setenv(threads.ENV_VAR, "4")
+    assert bt.blas_threads() == 4
+    monkeypatch.setenv(threads.ENV_VAR, "none")
+    assert bt.blas_threads() is None
+    monkeypatch.setenv(threads.ENV_VAR, "zero")
+    with pytest.raises(bt.ParameterError):
+        bt.blas_threads()
+    with pytest.raises(bt.ParameterError):
+        bt.set_blas_threads(0)
