@@ -13,7 +13,7 @@ import shutil
 import numpy as np
 import pytest
 
-from bogietrack import presets
+from bogietrack import ParameterError, presets
 from bogietrack.bogie import (PAPER_CHARACTERS, PAPER_HARD_120_8, BogieModel, match_paper_modes,
                               single_wheelset_modes)
 from bogietrack.cli import main
@@ -305,3 +305,83 @@ def test_write_preset_roundtrip(tmp_path):
     assert b.frame.mass == 2345.0
     assert [r.membrane_stiffness for r in b.wheelset.rings if r.kind == "wheel"] == [5.5e7, 5.5e7]
     assert [r.membrane_stiffness for r in b.wheelset.rings if r.kind == "disk"] == [math.inf] * 2
+
+
+# ------------------------------------------------------------------ root search (issue 11)
+# Frequencies (Hz) of the previous root search (bisection of the count, Brent on the
+# crossing eigenvalue), hard track, recorded before it was replaced.  That search
+# was reproducible only to ~1e-9 for the soft modes below 30 Hz (its answer moved
+# by that much when the search interval changed: the crossing eigenvalue is at the
+# round-off level there), hence the tolerance.
+PREVIOUS_HARD = {
+    0.0: [4.445665357624745, 6.625144002856654, 6.9503038792645855, 8.395984296279057,
+          9.403014831113088, 15.241572232905263, 21.35037751667405, 24.335412128524183,
+          26.9606330651371, 66.54698841997745, 67.75820594052172, 71.08533983372466,
+          73.0720121194857, 77.3752922648887, 77.46066876076726, 80.0091140091944,
+          80.91181138575662, 122.14305858431224, 122.14308082864098, 123.43635372855194,
+          123.72552655732535, 193.70771747750211, 193.89993743803277, 195.86875977754508,
+          195.8751415634539],
+    OMEGA: [4.44100243205007, 6.625139980792381, 6.950294438056111, 8.396010362425583,
+            9.403000382267074, 15.240754356539401, 21.28953975590804, 24.331838971943018,
+            26.91097827635908, 63.940016140229076, 64.38496376086964, 70.7344383260164,
+            72.17334215601205, 72.66490433174886, 73.5219796757066, 88.81019143260156,
+            89.04297919275302, 110.29704108294597, 110.54609009320684, 137.68200736104353,
+            137.77682465214144, 188.37860375850505, 188.48559805730363, 202.67757147163775,
+            202.75796218223672],
+}
+
+
+@pytest.mark.parametrize("Om", [0.0, OMEGA])
+def test_roots_equal_previous_search(bogie, hard, Om):
+    modes = hard[1] if Om == OMEGA else BogieModel(bogie, presets.track("hard")).bending(250.0, Omega=Om)
+    f = np.array([m.f_hz for m in modes])
+    ref = np.array(PREVIOUS_HARD[Om])
+    assert f.shape == ref.shape
+    assert np.max(np.abs(f - ref) / ref) < 2e-9
+    assert np.max(np.abs(f - ref)[ref > 30.0] / ref[ref > 30.0]) < 2e-10
+
+
+def _sorted_roots(bm, Om, f_min, guesses=None):
+    _, blocks = bm.bending_roots(250.0, Omega=Om, f_min=f_min, guesses=guesses)
+    return np.sort(np.concatenate([r.omega for _, r in blocks.values()])), blocks
+
+
+@pytest.mark.parametrize("track,Om", [("hard", 0.0), ("hard", OMEGA), (None, OMEGA)])
+def test_roots_independent_of_search_interval(bogie, track, Om):
+    # the determinant search gives the same roots to ~1e-13 whatever the first
+    # interval (the previous search: up to 2e-8 for the free-bogie modes near 1 Hz)
+    bm = BogieModel(bogie, presets.track(track) if track else None)
+    runs = [_sorted_roots(bm, Om, f_min)[0] for f_min in (None, 0.011, 0.013)]
+    for r in runs[1:]:
+        assert r.shape == runs[0].shape
+        assert np.max(np.abs(r - runs[0]) / runs[0]) < 1e-11
+
+
+def test_guesses_only_change_the_cost(bogie):
+    bm = BogieModel(bogie, presets.track("hard"))
+    cold, blocks = _sorted_roots(bm, OMEGA, None)
+    good = {k: r.omega * (1 + 1e-4) for k, (_, r) in blocks.items()}
+    bad = {k: np.linspace(1.0, 1500.0, 7) for k in blocks}       # wrong number, wrong places
+    warm, wblocks = _sorted_roots(bm, OMEGA, None, good)
+    wrong, _ = _sorted_roots(bm, OMEGA, None, bad)
+    for r in (warm, wrong):
+        assert r.shape == cold.shape and np.max(np.abs(r - cold) / cold) < 1e-11
+    assert sum(r.evaluations for _, r in wblocks.values()) < \
+        0.8 * sum(r.evaluations for _, r in blocks.values())
+
+
+def test_campbell_workers_equal_serial(bogie):
+    bm = BogieModel(bogie, presets.track("hard"))
+    Om = [0.0, 60.0, 120.0, 180.0]
+    serial = bm.campbell(Om, f_max=80.0)
+    par = bm.campbell(Om, f_max=80.0, workers=2)
+    assert par["whirl"] == serial["whirl"] and par["symmetry"] == serial["symmetry"]
+    for a, b in zip(par["f_hz"], serial["f_hz"]):
+        assert np.max(np.abs(np.array(a) / np.array(b) - 1)) < 1e-11
+    # each spin on its own (no warm start) gives the same diagram
+    for k, o in enumerate(Om):
+        one = bm.campbell([o], f_max=80.0)
+        assert one["whirl"][0] == serial["whirl"][k]
+        assert np.max(np.abs(np.array(one["f_hz"][0]) / np.array(serial["f_hz"][k]) - 1)) < 1e-11
+    with pytest.raises(ParameterError):
+        bm.campbell(Om, workers=0)
