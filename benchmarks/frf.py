@@ -1,6 +1,6 @@
 """Benchmark: modal model (3.13) assembly and the FRF (3.14)-(3.16), hard track.
 
-Prints wall times; run with ``OPENBLAS_NUM_THREADS=1 python benchmarks/frf.py``.
+Prints wall times; run with ``python benchmarks/frf.py``.
 """
 
 import time

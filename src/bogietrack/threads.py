@@ -136,7 +136,17 @@ def limit_blas(n=_UNSET):
 
 
 def limited(func):
-    """Decorator: run ``func`` inside :func:`limit_blas`."""
+    """Decorator: run ``func`` inside :func:`limit_blas`.
+
+    Parameters
+    ----------
+    func : callable
+        Function or method doing the library's small dense work.
+
+    Returns
+    -------
+    callable
+    """
 
     @functools.wraps(func)
     def wrapper(*args, **kwargs):
