@@ -64,7 +64,8 @@ def main():
                     times[e].append(_run(argv, env))
             cells = [f"{min(t):.2f} / {statistics.median(t):.2f}" for t in times.values()]
             ratio = min(times["default"]) / min(times["one thread"])
-            print(f"| `bogietrack {' '.join(COMMANDS[name])}` | {args.runs} | " + " | ".join(cells)
+            shown = " ".join(COMMANDS[name]).replace("{tmp}", "DIR")
+            print(f"| `bogietrack {shown}` | {args.runs} | " + " | ".join(cells)
                   + f" | {ratio:.2f} |", flush=True)
 
 

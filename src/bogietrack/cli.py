@@ -153,7 +153,7 @@ def _cmd_modes(args):
     if args.plot or args.campbell:
         cd = np.linspace(0.0, 250.0, args.campbell or 11)
     res = modes_result(bg, trk, Omega=args.omega, f_max=args.fmax, torsion_f_max=args.torsion_fmax,
-                       campbell=cd)
+                       campbell=cd, workers=args.workers)
     if args.plot:
         files = res.plot(args.plot)
     if args.save:
@@ -332,6 +332,8 @@ def _parser():
     s.add_argument("--torsion-fmax", type=float, default=1300.0, help="torsion range (Hz), default 1300")
     s.add_argument("--campbell", type=int, metavar="N", default=0,
                    help="add a Campbell diagram with N spins in 0-250 rad/s (11 with --plot)")
+    s.add_argument("--workers", type=int, default=None, metavar="N",
+                   help="processes for the Campbell diagram (-1: every core; default: this process)")
     s.add_argument("--wheelset-only", action="store_true", help="a single wheelset on its own")
     s.add_argument("--free", action="store_true", help="with --wheelset-only: free-free")
     s.add_argument("--springs", type=float, nargs=2, metavar=("KZ", "KX"),

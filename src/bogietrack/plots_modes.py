@@ -155,7 +155,8 @@ class ModesResult:
 
 
 def modes_result(bogie, track, *, Omega=120.8, f_max=250.0, torsion_f_max=1300.0,
-                 campbell=None, f_max_campbell=None, bogie_name=None, track_name=None):
+                 campbell=None, f_max_campbell=None, bogie_name=None, track_name=None,
+                 workers=None):
     """Run every natural-vibration analysis of Sec. 3.1 and collect a :class:`ModesResult`.
 
     Parameters
@@ -174,6 +175,9 @@ def modes_result(bogie, track, *, Omega=120.8, f_max=250.0, torsion_f_max=1300.0
         Frequency range of the Campbell diagram (default ``f_max``).
     bogie_name, track_name : str, optional
         Names for the summary (default the preset names).
+    workers : int, optional
+        Processes for the Campbell diagram (``-1``: every core), see
+        :meth:`bogietrack.bogie.BogieModel.campbell`.
 
     Returns
     -------
@@ -190,7 +194,7 @@ def modes_result(bogie, track, *, Omega=120.8, f_max=250.0, torsion_f_max=1300.0
         if tw else np.zeros((0, len(y)))
     cd = None
     if campbell is not None:
-        cd = bm.campbell(np.asarray(campbell, dtype=float), f_max_campbell or f_max)
+        cd = bm.campbell(np.asarray(campbell, dtype=float), f_max_campbell or f_max, workers=workers)
     return ModesResult(bogie_name or bogie.name, track_name or (track.name if track is not None else None),
                        float(Omega), float(f_max), bending, tw, tb, bm.lateral_track(),
                        bm.lateral_bogie(), shapes, {"y": y, "Theta": th}, cd, float(torsion_f_max),
