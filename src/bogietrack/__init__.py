@@ -13,8 +13,9 @@ Examples
 from . import presets
 from ._validation import ParameterError
 from ._system import System
+from ._threads import blas_threads, set_blas_threads
 from .results._io import load
 
 __version__ = "0.1.0"
 
-__all__ = ["ParameterError", "System", "load", "presets", "__version__"]
+__all__ = ["ParameterError", "System", "blas_threads", "load", "presets", "set_blas_threads", "__version__"]

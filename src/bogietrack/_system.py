@@ -14,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import defaults
+from ._threads import limited
 from ._validation import ParameterError, check_bool, check_number
 from .params import Bogie, Track
 
@@ -148,6 +149,7 @@ class System:
         return self._cached(("track_model",), lambda: TrackModel(
             self._track, half_wheelbase=self._bogie.frame.half_wheelbase, v0=self._v0))
 
+    @limited
     def modal_model(self, basis_f_max=defaults.BASIS_F_MAX, creep=True):
         """Linear modal equations (3.10)-(3.13) of the bogie on this track (built once per basis).
 
@@ -172,6 +174,7 @@ class System:
             self._bogie, self._track, v0=self._v0, basis_f_max=fb, Omega=self._Omega, creep=creep))
 
     # ------------------------------------------------------------------ analyses
+    @limited
     def track_receptance(self, freqs=None, with_reference=True):
         """Track receptances under a wheel, cushion against reference (Figs. 2, 3).
 
@@ -196,8 +199,9 @@ class System:
                              freqs_hz=None if freqs is None else np.asarray(freqs, dtype=float).tolist())
         return res
 
+    @limited
     def modes(self, bending_f_max=defaults.BENDING_F_MAX, torsion_f_max=defaults.TORSION_F_MAX,
-              campbell=None):
+              campbell=None, workers=None):
         """Natural vibrations of the bogie on this track, Sec. 3.1 and 4.1 (Figs. 6, 7).
 
         Bending modes of the two wheelsets coupled through the mean vertical track
@@ -213,6 +217,9 @@ class System:
             Torsion range (Hz).
         campbell : sequence of float, optional
             Spin values (rad/s) for the Campbell diagram.
+        workers : int, optional
+            Processes for the Campbell diagram (``-1``: every core; default this
+            process); the numbers do not depend on it.
 
         Returns
         -------
@@ -228,11 +235,12 @@ class System:
             if cd.ndim != 1 or not 1 <= cd.size <= 1000:
                 raise ParameterError("campbell", campbell, "1 to 1000 spin values (rad/s)")
         res = modes_result(self._bogie, self._track, Omega=self._Omega, f_max=fb, torsion_f_max=ft,
-                           campbell=cd, model=self.bogie_model())
+                           campbell=cd, model=self.bogie_model(), workers=workers)
         res.meta = self.meta(analysis="modes", bending_f_max_hz=fb, torsion_f_max_hz=ft,
                              campbell_rad_per_s=None if cd is None else cd.tolist())
         return res
 
+    @limited
     def wheelset_modes(self, bending_f_max=defaults.BENDING_F_MAX, free=True, springs=None,
                        torsion_f_max=defaults.TORSION_F_MAX):
         """Natural vibrations of one wheelset on its own, free-free or on a rig's springs.
@@ -267,6 +275,7 @@ class System:
             analysis="wheelset_modes", bending_f_max_hz=fb, torsion_f_max_hz=ft, free=free,
             springs=None if springs is None else [float(x) for x in springs]))
 
+    @limited
     def frf(self, freqs=None, wheel=defaults.FRF_WHEEL, basis_f_max=defaults.BASIS_F_MAX, residual=True,
             formula="complex"):
         """Frequency response to a unit vertical wheel-rail force pair, (3.14)-(3.17), Fig. 8.
@@ -321,6 +330,7 @@ class System:
 
         return Simulation(self.modal_model(basis_f_max), **options)
 
+    @limited
     def simulate(self, t_end=defaults.T_END, basis_f_max=defaults.BASIS_F_MAX, run=None, **options):
         """Run the simulation of :meth:`simulation` from the static state to ``t_end`` (s).
 

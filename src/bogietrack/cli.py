@@ -150,7 +150,8 @@ def _cmd_modes(args):
     cd = None
     if args.plot or args.campbell:
         cd = np.linspace(0.0, defaults.CAMPBELL_SPIN_MAX, args.campbell or defaults.CAMPBELL_POINTS)
-    res = sysm.modes(bending_f_max=args.bending_fmax, torsion_f_max=args.torsion_fmax, campbell=cd)
+    res = sysm.modes(bending_f_max=args.bending_fmax, torsion_f_max=args.torsion_fmax, campbell=cd,
+                     workers=args.workers)
     if args.plot:
         files = res.plot(args.plot)
     if args.save:
@@ -340,6 +341,8 @@ def build_parser():
                    help=f"upper end of the torsion modes (Hz), default {defaults.TORSION_F_MAX:g}")
     s.add_argument("--campbell", type=int, metavar="N", default=0,
                    help="add a Campbell diagram with N spins in 0-250 rad/s (11 with --plot)")
+    s.add_argument("--workers", type=int, default=None, metavar="N",
+                   help="processes for the Campbell diagram (-1: every core; default: this process)")
     s.add_argument("--wheelset-only", action="store_true", help="a single wheelset on its own")
     s.add_argument("--free", action="store_true", help="with --wheelset-only: free-free")
     s.add_argument("--springs", type=float, nargs=2, metavar=("KZ", "KX"),
@@ -421,8 +424,11 @@ def main(argv=None):
     if not getattr(args, "func", None):
         parser.print_help()
         return 2
+    from ._threads import limit_blas
+
     try:
-        args.func(args)
+        with limit_blas():
+            args.func(args)
     except _ParameterError as exc:
         print(f"bogietrack: error: {exc}", file=sys.stderr)
         return 2

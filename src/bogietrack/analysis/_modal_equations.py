@@ -39,6 +39,7 @@ import numpy as np
 from ..bogie import BogieModel
 from ..bogie import suspension_matrix
 from ..contact import static_hertz
+from .._threads import limited
 from .._validation import ParameterError, check_number
 from ..contact import kalker_coefficients
 from ..numerics import Mode
@@ -156,6 +157,7 @@ class ModalModel:
     (29, 4)
     """
 
+    @limited
     def __init__(self, bogie, track, *, v0=V0, basis_f_max=1300.0, Omega=None, creep=True):
         if not isinstance(bogie, Bogie):
             raise ParameterError("bogie", type(bogie).__name__, "a bogietrack Bogie")
@@ -271,6 +273,7 @@ class ModalModel:
         """``H(omega) = K_0 - omega^2 M + j omega (C_0 + C_g)`` (complex form of (3.16))."""
         return self.K - omega ** 2 * self.M + 1j * omega * (self.C + self.G)
 
+    @limited
     def receptance(self, freqs, force, response):
         """Complex receptance between physical DOFs by the modal series (3.14)-(3.16).
 

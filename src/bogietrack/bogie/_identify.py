@@ -35,6 +35,7 @@ from ._characters import PAPER_CHARACTERS, PAPER_HARD_120_8, match_paper_modes
 from ._model import BogieModel
 from .._files import atomic_write_text
 from ..defaults import PAPER_SPIN
+from .._threads import limited
 from .._validation import ParameterError, check_number
 
 __all__ = ["PARAMETERS", "IDENTIFIED_TAG", "apply_parameters", "paper_mode_frequencies",
@@ -192,6 +193,7 @@ def _residuals(logp, bogie, track, Omega, names, logp0, f_max):
     return np.r_[r, _PRIOR * (np.asarray(logp) - logp0)]
 
 
+@limited
 def identify_bogie(bogie, track, *, Omega=PAPER_SPIN, parameters=None, max_nfev=60, f_max=110.0):
     """Identify the bogie numbers so that the model gives the paper's f1-f12 (Sec. 4.1).
 

@@ -334,7 +334,7 @@ class FESystemFRF:
     def __init__(self, bogie, track, *, v0=V0, Omega=None, h_max=0.05, creep=True):
         from ..bogie import BogieModel
         from ..analysis import creep_damping_coefficient, discrete_damping
-        from ..defaults import V0, WHEEL_RINGS
+        from ..defaults import WHEEL_RINGS
         from ..track import TrackModel
 
         Om = v0 / bogie.wheel.radius if Omega is None else float(Omega)
