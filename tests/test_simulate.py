@@ -21,7 +21,9 @@ from bogietrack.track import DOF_NAMES
 
 BOGIE = bt.presets.bogie("25ANa")
 HARD = bt.presets.track("hard")
-LINEAR = dict(hertz="linear", creep="linear", parametric=False, unbalance=False)
+# the vertical-longitudinal-torsional part (lateral subsystem: tests/test_lateral.py)
+VERT = dict(lateral=False)
+LINEAR = dict(hertz="linear", creep="linear", parametric=False, unbalance=False, lateral=False)
 
 
 @pytest.fixture(scope="module")
@@ -58,7 +60,7 @@ def test_unbalance_forces_match_frequency_domain(modal):
     (-j, 1) m eps Omega^2 e^{j Delta}; the mass coupling M_u(Omega t) to the
     torsion is second order (relative size ~1e-4), so the bound is 1e-2.
     """
-    sim = Simulation(modal, hertz="linear", creep="linear", parametric=False, unbalance=True)
+    sim = Simulation(modal, hertz="linear", creep="linear", parametric=False, unbalance=True, lateral=False)
     Om = modal.Omega
     h = np.zeros(modal.N, dtype=complex)
     for me, ph, eu, ew in zip(sim.U_me, sim.U_ph, sim.U_u, sim.U_w):
@@ -76,7 +78,7 @@ def test_energy_conserved_undamped_unilateral_hertz():
     """No damping, nonlinear unilateral Hertz, a wheel kicked off the rail: energy is conserved."""
     mm = ModalModel(BOGIE, HARD, v0=75.6, f_max=600.0, creep=False)
     mm.C[:] = 0.0                                     # gyroscopic G kept: it does no work
-    sim = Simulation(mm, hertz="nonlinear", creep="none", parametric=False, unbalance=False)
+    sim = Simulation(mm, hertz="nonlinear", creep="none", parametric=False, unbalance=False, lateral=False)
     y0 = np.zeros(2 * mm.N)
     y0[mm.N:] = -0.4 * sim.Eu[1] / np.dot(sim.Eu[1], sim.Eu[1])   # upward kick of 0.4 m/s, wheel 2
     res = sim.run(0.02, y0=y0, rtol=1e-10, n_out=401)
@@ -101,7 +103,7 @@ def test_energy_conserved_undamped_unilateral_hertz():
 def test_parametric_static_response_matches_exact_assembly():
     """Track frozen at lambda = (1, 0): modal static response vs the exact assembly's D(0)."""
     modal = ModalModel(BOGIE, HARD, v0=75.6, f_max=2000.0)
-    sim = Simulation(modal, hertz="linear", creep="linear", parametric=True, unbalance=False)
+    sim = Simulation(modal, hertz="linear", creep="linear", parametric=True, unbalance=False, lateral=False)
     a1, a2 = 0.5, -0.5
     nb = modal.n_bending                     # statics: bending only (the torsion has rigid modes)
     K = (np.diag(sim.Kd) + a1 * sim.dK[0] + a2 * sim.dK[1])[:nb, :nb]
@@ -144,7 +146,7 @@ def test_parametric_excitation_at_sleeper_frequency():
     """Only the sleeper passing: Q(t) periodic with l_s/v0 once the transient is gone."""
     v0 = 75.6
     mm = ModalModel(BOGIE, HARD, v0=v0, f_max=600.0)
-    sim = Simulation(mm, hertz="nonlinear", creep="nonlinear", parametric=True, unbalance=False)
+    sim = Simulation(mm, hertz="nonlinear", creep="nonlinear", parametric=True, unbalance=False, lateral=False)
     res = sim.run(0.4, n_out=4001)
     T = HARD.sleeper_spacing / v0
     m = res.t > 0.3
@@ -160,8 +162,8 @@ def test_parametric_excitation_at_sleeper_frequency():
 def test_unilateral_contact_with_large_roughness(modal):
     """A 1 mm, 100 Hz roughness lifts the wheels: Q >= 0 and Q = 0 occurs; linear Hertz goes negative."""
     rough = lambda t: np.full(4, 1e-3 * math.sin(2 * math.pi * 100.0 * t))   # noqa: E731
-    nl = Simulation(modal, roughness=rough, parametric=False, unbalance=False).run(0.03, n_out=301)
-    li = Simulation(modal, roughness=rough, hertz="linear", parametric=False,
+    nl = Simulation(modal, roughness=rough, parametric=False, unbalance=False, lateral=False).run(0.03, n_out=301)
+    li = Simulation(modal, roughness=rough, hertz="linear", parametric=False, lateral=False,
                     unbalance=False).run(0.03, n_out=301)
     assert nl.success and li.success
     assert np.min(nl.Q) == 0.0 and np.all(nl.Q >= 0.0)
@@ -172,7 +174,7 @@ def test_failed_integration_reports_time_and_keeps_results(modal):
     def force(t):
         return {"ws1/u@wheel1": (np.nan if t > 2e-3 else 0.0)}
 
-    res = Simulation(modal, force=force, parametric=False, unbalance=False).run(0.01, n_out=101)
+    res = Simulation(modal, force=force, parametric=False, unbalance=False, lateral=False).run(0.01, n_out=101)
     assert not res.success
     assert "t = 0.002" in res.message and "non-finite" in res.message
     assert 0 < res.t.size < 101 and res.t[-1] <= 2e-3 + 1e-12
@@ -188,7 +190,7 @@ def test_simulation_bad_input(modal, kwargs, name):
 
 
 def test_run_bad_input(modal):
-    sim = Simulation(modal)
+    sim = Simulation(modal, lateral=False)
     with pytest.raises(bt.ParameterError, match="t_end"):
         sim.run(-1.0)
     with pytest.raises(bt.ParameterError, match="y0"):
@@ -239,7 +241,7 @@ def test_paper_cases_excitation_lines(track, v0):
 
 @pytest.fixture(scope="module")
 def curving():
-    sim = bt.System(BOGIE, HARD, v0=75.6).simulation(curve_radius=4000.0, cant=0.06,
+    sim = bt.System(BOGIE, HARD, v0=75.6).simulation(curve_radius=4000.0, cant=0.06, lateral=False,
                                                      parametric=False, unbalance=False)
     return sim, sim.static_state()
 
@@ -289,7 +291,7 @@ def test_curve_bad_input(modal):
 
 def test_curve_steady_state_linear_creep_is_an_equilibrium(modal):
     """Same with Kalker's linear creep: the forces F11 v0 zeta a/(2 R0) cancel per wheelset."""
-    sim = Simulation(modal, creep="linear", curve_radius=-1800.0, cant=0.08, parametric=False,
+    sim = Simulation(modal, creep="linear", curve_radius=-1800.0, cant=0.08, parametric=False, lateral=False,
                      unbalance=False)
     y0 = sim.static_state()
     res = sim.run(0.02, y0=y0, n_out=41)
@@ -306,7 +308,7 @@ def test_roughness_response_matches_frf_contact_force_per_roughness(modal):
 
     f0, h0 = 140.0, 20e-6
     w = 2 * math.pi * f0
-    sim = Simulation(modal, hertz="linear", creep="linear", parametric=False, unbalance=False,
+    sim = Simulation(modal, hertz="linear", creep="linear", parametric=False, unbalance=False, lateral=False,
                      roughness=lambda t: np.array([0.0, h0 * math.cos(w * t), 0.0, 0.0]))
     # steady state: the roughness acts as the generalized force -k_C h Erel[1]
     h = -sim.k_c * h0 * sim.Erel[1]

@@ -32,9 +32,11 @@ The FRF of (3.14)-(3.16) is solved in complex form, ``[K_0 - omega^2 I + j omega
 
 from __future__ import annotations
 
+import copy
 import math
 
 import numpy as np
+import scipy.linalg
 
 from .bogie import BogieModel
 from .bogie_modes import suspension_matrix
@@ -134,13 +136,21 @@ class ModalModel:
         Wheelset spin for the gyroscopic matrix (rad/s), default ``v0 / r0``.
     creep : bool
         Include the linearised longitudinal creep damping.
+    lateral : bool
+        Append the lateral modes of (3.6) below ``f_max`` to the basis (3.11):
+        the mean lateral track of both coupled cushions (14 DOF, (3.6)_1) and the
+        bogie's ``y_5B, y_6lL, y_6lR, y_7lW`` (:func:`bogietrack.lateral.lateral_bogie_matrices`,
+        (3.6)_2).  Linearly they are decoupled from the bending and the torsion;
+        the contact couples them in the time simulation.  Default False (the
+        vertical FRF does not need them); see :meth:`with_lateral`.
 
     Attributes
     ----------
     omega_m : ndarray
         Natural circular frequencies of the basis (rad/s), bending then torsion.
     kinds : list of str
-        ``"bending"`` or ``"torsion"`` per coordinate.
+        ``"bending"``, ``"torsion"``, ``"lateral track"`` or ``"lateral bogie"``
+        per coordinate.
     M, K, C, G : ndarray (N, N)
         Modal mass (identity), stiffness ``diag(omega_m^2)``, damping ``C_0``
         and gyroscopic ``C_g(Omega)`` matrices.
@@ -154,7 +164,8 @@ class ModalModel:
     (29, 4)
     """
 
-    def __init__(self, bogie, track, *, v0=55.6, f_max=1300.0, Omega=None, creep=True):
+    def __init__(self, bogie, track, *, v0=55.6, f_max=1300.0, Omega=None, creep=True,
+                 lateral=False):
         if not isinstance(bogie, Bogie):
             raise ParameterError("bogie", type(bogie).__name__, "a bogietrack Bogie")
         if not isinstance(track, Track):
@@ -194,8 +205,67 @@ class ModalModel:
         self.M = np.eye(N)
         self.K = np.diag(self.omega_m ** 2)
         self.creep_coefficient = (creep_damping_coefficient(bogie, track, self.v0) if creep else 0.0)
+        self.n_lateral_track = self.n_lateral_bogie = 0
         self.C = self._damping()
         self.G = self._gyroscopic()
+        if lateral:
+            self._add_lateral()
+
+    # -- lateral subsystem (3.6), (3.11)
+    @property
+    def n_lateral(self):
+        """Number of lateral coordinates (track + bogie) in the basis."""
+        return self.n_lateral_track + self.n_lateral_bogie
+
+    def with_lateral(self):
+        """This model with the lateral modes of (3.6) appended (a copy; self if already there)."""
+        if self.n_lateral:
+            return self
+        new = copy.copy(self)
+        new._add_lateral()
+        return new
+
+    def _add_lateral(self):
+        """Append the lateral track (3.6)_1 and bogie (3.6)_2 modes below ``f_max``.
+
+        Each set is solved with ``scipy.linalg.eigh`` (mass-normalised, so the
+        modal mass stays I and the stiffness diag(omega^2)); its physical damping
+        (mean lateral track damping of (2.2), lateral primary and secondary
+        dampers) is projected into ``C``.
+        """
+        from .lateral import LATERAL_BOGIE_NAMES, lateral_bogie_matrices
+
+        tm = self.track_model
+        Mt, Dt, Kt = tm.mean_matrices()
+        il = tm.lateral_indices()
+        ix = np.ix_(il, il)
+        Mb, Db, Kb = lateral_bogie_matrices(self.bm.wheelset, self.bogie)
+        sets = []
+        for M_, D_, K_ in ((Mt[ix], Dt[ix], Kt[ix]), (Mb, Db, Kb)):
+            lam, V = scipy.linalg.eigh(K_, M_)
+            om = np.sqrt(np.clip(lam, 0.0, None))
+            keep = om < 2 * math.pi * self.f_max
+            sets.append((om[keep], V[:, keep], V[:, keep].T @ D_ @ V[:, keep]))
+        (omt, Vt, Ct), (omb, Vb, Cb) = sets
+        self.Phi_lt, self.Phi_lb = Vt, Vb
+        self.lateral_track_names = tuple(DOF_NAMES[i] for i in il)
+        self.lateral_bogie_names = LATERAL_BOGIE_NAMES
+        self.n_lateral_track, self.n_lateral_bogie = nt, nb = Vt.shape[1], Vb.shape[1]
+        N0 = self.N
+        self.N = N = N0 + nt + nb
+        self.omega_m = np.concatenate([self.omega_m, omt, omb])
+        self.kinds = list(self.kinds) + ["lateral track"] * nt + ["lateral bogie"] * nb
+        self.M = np.eye(N)
+        self.K = np.diag(self.omega_m ** 2)
+        C = np.zeros((N, N))
+        C[:N0, :N0] = self.C
+        C[N0:N0 + nt, N0:N0 + nt] = 0.5 * (Ct + Ct.T)
+        C[N0 + nt:, N0 + nt:] = 0.5 * (Cb + Cb.T)
+        self.C = C
+        G = np.zeros((N, N))
+        G[:N0, :N0] = self.G
+        self.G = G
+        self._lat_offset = N0
 
     # -- projections (3.12)
     def shape(self, ref):
@@ -205,7 +275,9 @@ class ModalModel:
         ----------
         ref : str
             ``"ws1/u@wheel0"`` (bending DOFs of the assembly), ``"track/z3L_1"``,
-            ``"frame/z"``, or ``"ws1/theta@wheel0"`` (torsion of wheelset 1 or 2).
+            ``"frame/z"``, or ``"ws1/theta@wheel0"`` (torsion of wheelset 1 or 2);
+            with the lateral modes also ``"track/y3L_1"`` (lateral track) and
+            ``"bogie/y_61L"`` (:data:`bogietrack.lateral.LATERAL_BOGIE_NAMES`).
 
         Returns
         -------
@@ -215,6 +287,17 @@ class ModalModel:
         if not isinstance(ref, str) or "/" not in ref:
             raise ParameterError("ref", ref, "'component/kind@label'")
         comp, key = ref.split("/", 1)
+        if self.n_lateral and comp == "track" and key in self.lateral_track_names:
+            o = self._lat_offset
+            e[o:o + self.n_lateral_track] = self.Phi_lt[self.lateral_track_names.index(key)]
+            return e
+        if comp == "bogie":
+            if not self.n_lateral or key not in self.lateral_bogie_names:
+                raise ParameterError("ref", ref, "a lateral bogie coordinate of a model with "
+                                     "lateral=True (bogie/y_5B, bogie/y_61L, ...)")
+            o = self._lat_offset + self.n_lateral_track
+            e[o:o + self.n_lateral_bogie] = self.Phi_lb[self.lateral_bogie_names.index(key)]
+            return e
         if key.startswith("theta@"):
             if comp not in ("ws1", "ws2"):
                 raise ParameterError("ref", ref, "torsion of ws1 or ws2")

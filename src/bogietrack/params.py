@@ -76,6 +76,15 @@ class Ring:
     unbalance_phase: float = field(default=0.0, metadata={
         "unit": "rad", "low": 0.0, "low_open": False, "inf": False,
         "doc": "phase Delta_li of the eccentricity on wheelset 1, (3.2)_5"})
+    I_xy: float = field(default=0.0, metadata={
+        "unit": "kg*m^2", "low": -float("inf"), "low_open": True, "inf": False,
+        "doc": "dynamic unbalance: product of inertia I_xy of the ring, (3.2)_7-_8"})
+    I_xz: float = field(default=0.0, metadata={
+        "unit": "kg*m^2", "low": -float("inf"), "low_open": True, "inf": False,
+        "doc": "dynamic unbalance: product of inertia I_xz of the ring, (3.2)_7"})
+    I_yz: float = field(default=0.0, metadata={
+        "unit": "kg*m^2", "low": -float("inf"), "low_open": True, "inf": False,
+        "doc": "dynamic unbalance: product of inertia I_yz of the ring, (3.2)_7-_8"})
 
 
 @dataclass(frozen=True)
@@ -164,6 +173,10 @@ class Bogie:
     unbalance_phase_offset: float = field(default=0.0, metadata={
         "unit": "rad", "low": 0.0, "low_open": False, "inf": False,
         "doc": "phase of wheelset 2's unbalances relative to wheelset 1's"})
+    car_body_half_mass: float = field(default=19000.0, metadata={
+        "unit": "kg", "low": 0.0, "low_open": False, "inf": False,
+        "doc": "half of the car-body mass carried by this bogie: the centrifugal force and the "
+               "cant's gravity component act on it and on the frame, (3.3)"})
 
 
 # --------------------------------------------------------------------------- track

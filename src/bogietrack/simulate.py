@@ -83,6 +83,15 @@ class Simulation:
         turns, ``inf`` for straight track (default).
     cant : float
         Superelevation of the outer rail (m), >= 0.
+    lateral : bool
+        The lateral subsystem (default True): the lateral modes of (3.6) in the
+        basis, the lateral and spin creepages of Sec. 3, the spin moment, the
+        flange fillet (2.3) and the lateral curving loads (3.3).  False gives the
+        vertical-longitudinal-torsional model (longitudinal creepage only).
+    kinematic_coupling : bool
+        Add to the paper's creepages the wheelset yaw in ``nu_y`` and the
+        rolling-radius difference ``-zeta delta Delta y / r_0`` in ``nu_x``
+        (neither is in the creepages as printed); default False (docs/model.md).
 
     Examples
     --------
@@ -95,7 +104,7 @@ class Simulation:
 
     def __init__(self, modal, *, hertz="nonlinear", creep="nonlinear", parametric=True,
                  unbalance=True, roughness=None, force=None, creep_law="strip",
-                 curve_radius=math.inf, cant=0.0):
+                 curve_radius=math.inf, cant=0.0, lateral=True, kinematic_coupling=False):
         if not isinstance(modal, ModalModel):
             raise ParameterError("modal", type(modal).__name__, "a bogietrack.modal.ModalModel")
         for name, val, allowed in (("hertz", hertz, _HERTZ), ("creep", creep, _CREEP),
@@ -105,6 +114,12 @@ class Simulation:
         for name, fn in (("roughness", roughness), ("force", force)):
             if fn is not None and not callable(fn):
                 raise ParameterError(name, type(fn).__name__, "a callable of time t (s)")
+        self.lateral = bool(lateral)
+        self.kinematic_coupling = bool(kinematic_coupling)
+        if self.kinematic_coupling and not self.lateral:
+            raise ParameterError("kinematic_coupling", True, "only with lateral=True")
+        if self.lateral:
+            modal = modal.with_lateral()
         self.modal = mm = modal
         self.hertz, self.creep, self.parametric, self.unbalance = hertz, creep, bool(parametric), \
             bool(unbalance)
@@ -133,28 +148,45 @@ class Simulation:
         self.C_lin = mm.C + mm.G
         self.C_nc = self.C_lin - F11 * self.Ec.T @ self.Ec     # without the linear creep
         self.Kd = np.diag(mm.K).copy()
+        self._setup_lateral()
         self._setup_curve(curve_radius, cant)
         self._setup_track()
         self._setup_unbalance()
         self._setup_outputs()
         self._stack()
+        self._static = None
+        self._y_car = 0.0
+        if self.lateral and self.lateral_force != 0.0:
+            self._static = (self._solve_static(), (60, 1e-12))
 
     def _stack(self):
-        """Stacked sensing and load rows, so that one RHS evaluation does few products."""
+        """Stacked sensing and load rows, so that one RHS evaluation does few products.
+
+        Sensing ``_Sr r``: ``Erel`` (4), [``Edy`` (4), ``Eyaw`` (4)], ``U_t`` (rings);
+        ``_Sv r'``: ``Ec`` (4), [``Edy`` (4)], ``U_t``.  Loads ``coef @ _G``: Hertz
+        excess on ``Erel``, ``F_x`` on ``Ec``, [``F_y`` + flange on ``Edy``, ``M_z`` on
+        ``Epsi``], unbalance forces on ``U_u, U_w``.
+        """
         N = self.N
         ut = self.U_t if self._unb else np.zeros((0, N))
-        self._Sr = np.vstack([self.Erel, ut])
-        self._Sv = np.vstack([self.Ec, ut])
+        lat_r = [self.Edy, self.Eyaw] if self.lateral else []
+        lat_v = [self.Edy] if self.lateral else []
+        self._Sr = np.vstack([self.Erel] + lat_r + [ut])
+        self._Sv = np.vstack([self.Ec] + lat_v + [ut])
+        self._ir = 12 if self.lateral else 4          # first ring row in _Sr
+        self._iv = 8 if self.lateral else 4           # first ring row in _Sv
         uu = self.U_u if self._unb else np.zeros((0, N))
         uw = self.U_w if self._unb else np.zeros((0, N))
-        self._G = np.vstack([self.Erel, self.Ec, uu, uw])
+        lat_g = [self.Edy, self.Epsi] if self.lateral else []
+        self._G = np.vstack([self.Erel, self.Ec] + lat_g + [uu, uw])
+        self._iu = 16 if self.lateral else 8          # first unbalance row in _G
         self._ng = self._G.shape[0]
         if self._unb:
             # P = sum_k m_k eps_k (c_k U_u,k - s_k U_w,k)^T U_t,k as a contraction over k
             self._UuUt = np.einsum("ki,kj->kij", self.U_u, self.U_t).reshape(len(self._unb), -1)
             self._UwUt = np.einsum("ki,kj->kij", self.U_w, self.U_t).reshape(len(self._unb), -1)
         self._eye = np.eye(N)
-        self._z4 = np.zeros(4)             # lateral creepage and spin: not in this model yet
+        self._z4 = np.zeros(4)
         self._lin_curve = -self.modal.creep_coefficient * self.v0 * self.xi_curve
         tm = self._tm
         ls = tm.track.sleeper_spacing
@@ -165,6 +197,75 @@ class Simulation:
         self._ph1, self._ph2 = self._px * dt1, self._px * dt2
 
     # ------------------------------------------------------------------ set-up
+    def _setup_lateral(self):
+        """Rows of the lateral contact kinematics of Sec. 3 and the contact constants.
+
+        ``Delta y = y_6 - r_0 phi - y_3 - s_0 y_4`` per wheel (``Edy``), the ring
+        rotation in the horizontal plane ``psi`` on which the spin moment acts
+        (``Epsi``, the imaginary part of (3.2)_7), the wheelset yaw
+        ``(w_right - w_left)/a`` (``Eyaw``, used with ``kinematic_coupling``), and
+        the linear creep constants at the static load.
+        """
+        mm, N = self.modal, self.N
+        wp = mm.bogie.wheel
+        self.zeta = np.array([-1.0, 1.0, -1.0, 1.0])
+        self.cone = float(wp.cone_angle)
+        self.a_p, self.b_p = float(wp.a_p), float(wp.b_p)
+        if not wp.y_0 > wp.y_f:
+            raise ParameterError("wheel.y_0", wp.y_0, f"> wheel.y_f = {wp.y_f} m (the nominal contact "
+                                 "lies on the conical tread, outside the flange fillet)")
+        self.dy0_p = -(wp.y_0 - wp.y_f)                 # Delta y_0p < 0, profile coordinate
+        c = self.contact
+        Q0 = self.Q0
+        self.lin_creep = (c._kx * Q0 ** (2 / 3), c._ky * Q0 ** (2 / 3), c._ks * Q0,
+                          c._km * Q0 ** (4 / 3))        # F_x, F_y / creepage; F_y, M_z / spin
+        self.s0 = mm.track.s0
+        self.rail_spacing = a = mm.track.rail_spacing
+        if not self.lateral:
+            z = np.zeros((4, N))
+            self.Ey6 = self.Ephi = self.Epsi = self.Ey3 = self.Ey4 = self.Edy = self.Eyaw = z
+            self.Ey5 = np.zeros(N)
+            return
+        row = mm.shape
+        self.Ey6 = np.array([row(f"bogie/y_6{w[2]}{'LR'[int(w[-1])]}") for w in WHEELS])
+        self.Ephi = np.array([row(f"{w.split('/')[0]}/phi@{w.split('/')[1]}") for w in WHEELS])
+        self.Epsi = np.array([row(f"{w.split('/')[0]}/psi@{w.split('/')[1]}") for w in WHEELS])
+        side = {"ws1/wheel0": "L_1", "ws1/wheel1": "R_1", "ws2/wheel0": "L_2", "ws2/wheel1": "R_2"}
+        self.Ey3 = np.array([row(f"track/y3{side[w]}") for w in WHEELS])
+        self.Ey4 = np.array([row(f"track/y4{side[w]}") for w in WHEELS])
+        self.Edy = self.Ey6 - self.r0 * self.Ephi - self.Ey3 - self.s0 * self.Ey4
+        yaw = [(self.Ew[1] - self.Ew[0]) / a, (self.Ew[3] - self.Ew[2]) / a]
+        self.Eyaw = np.array([yaw[0], yaw[0], yaw[1], yaw[1]])
+        self.Ey5 = row("bogie/y_5B")
+
+    def _spin(self, u):
+        """Spin creepage ``-delta(Delta y) zeta / r_0`` of Sec. 3 from the fillet coordinate ``u``.
+
+        ``u = Delta y_p - Delta y_0p``: the cone angle on the tread (``u >= 0``),
+        ``arctan alpha_p`` of (2.3) in the fillet, pi/2 beyond the pole.
+        """
+        if np.all(u >= 0.0):
+            return -self.cone * self.zeta / self.r0
+        ap, bp = self.a_p, self.b_p
+        uu = np.maximum(u, -min(ap, bp) * (1.0 - 1e-12))
+        al = self.cone * ap * bp / ((uu + ap) * (uu + bp))
+        d = np.where(u >= 0.0, self.cone, np.arctan(al))
+        return -d * self.zeta / self.r0
+
+    def _flange(self, Q, u):
+        """Flange force on each wheel along +y (N) and the contact flags, (2.3)."""
+        on = u < 0.0
+        if not on.any():
+            return self._z4, on
+        from .lateral import _fillet_integral
+
+        if self.hertz == "nonlinear":
+            kc = self.k_c * np.cbrt(np.maximum(Q, 0.0) / self.Q0)
+        else:
+            kc = np.full(4, self.k_c)
+        F = kc * _fillet_integral(np.minimum(u, 0.0), self.cone, self.a_p, self.b_p)
+        return -self.zeta * F, on
+
     def _setup_curve(self, curve_radius, cant):
         """Curving terms: the creepage ``zeta a / (2 R_0)`` of (3.2)_5 and the load transfer."""
         R0 = float(check_number("curve_radius", curve_radius, allow_inf=True))
@@ -189,79 +290,182 @@ class Simulation:
         f = np.zeros(self.N)
         for name in ("ws1", "ws2"):
             f += fb * (mm.shape(f"{name}/u@box1") - mm.shape(f"{name}/u@box0"))
-        self.f_const = f
+        # lateral curving load (3.3): F(v0, R0) - G_c on half the car body and the frame
+        b = mm.bogie
+        self.lateral_force = (b.car_body_half_mass + b.frame.mass) * a_nc if self.lateral else 0.0
+        self._k_sec = 2.0 * b.secondary.ky
+        self._f_vert = f
+        self.f_const = f + b.frame.mass * a_nc * self.Ey5 if self.lateral else f
 
-    def _creep_force(self, Q, xi):
+    def _creep_force(self, Q, xi, eta=None, phi=None):
+        """Longitudinal creep force (4,) of the selected law."""
+        return self._tangential(Q, xi, self._z4 if eta is None else eta,
+                                self._z4 if phi is None else phi)[0]
+
+    def _tangential(self, Q, xi, eta, phi):
+        """``F_x, F_y, M_z`` (on the wheel, Kalker's signs) of the selected creep law.
+
+        ``"nonlinear"``: the saturation law of :class:`WheelRailContact` at the
+        current ``Q`` (the paper's F10, F11, F22, F23 with their nonlinear
+        ``sigma``); ``"linear"``: Kalker's linear law with the coefficients at the
+        static load ``Q_0`` (constant, as the linear creep damping of the modes).
+        """
         if self.creep == "nonlinear":
-            return self.contact.creep_forces(Q, xi, self._z4, self._z4)[0]
+            return self.contact.creep_forces(Q, xi, eta, phi)[:3]
         if self.creep == "linear":
-            return -self.modal.creep_coefficient * self.v0 * xi
-        return np.zeros(4)
+            kx, ky, ks, km = self.lin_creep
+            return -kx * xi, -ky * eta - ks * phi, ks * eta - km * phi
+        return self._z4, self._z4, self._z4
+
+    def _kinematics(self, s_r, s_v=None):
+        """Creepages and flange from the sensed displacements (and velocities).
+
+        Parameters
+        ----------
+        s_r : ndarray
+            ``_Sr r`` (at least ``Erel``, ``Edy``, ``Eyaw`` rows).
+        s_v : ndarray, optional
+            ``_Sv r'``; None for the static state (no velocities).
+
+        Returns
+        -------
+        xi, eta, phi, u : ndarray (4,)
+            Creepages of Sec. 3 and the fillet coordinate ``u = Delta y_p - Delta y_0p``.
+        """
+        xi = self.xi_curve.copy() if s_v is None else s_v[:4] / self.v0 + self.xi_curve
+        if not self.lateral:
+            return xi, self._z4, self._z4, np.ones(4)
+        dyg = s_r[4:8]
+        eta = np.zeros(4) if s_v is None else s_v[4:8] / self.v0
+        if self.kinematic_coupling:
+            eta = eta + s_r[8:12]
+            xi = xi - self.zeta * self.cone * dyg / self.r0
+        u = -self.zeta * dyg - self.dy0_p
+        return xi, eta, self._spin(u), u
+
+    def _set_car(self, y_car):
+        """Lateral position of the car body (infinite inertia) that the secondary springs hold."""
+        self._y_car = float(y_car)
+        b = self.modal.bogie
+        if self.lateral:
+            self.f_const = self._f_vert + (b.frame.mass * self.lateral_acceleration
+                                           + self._k_sec * self._y_car) * self.Ey5
 
     def static_state(self, iterations=60, tol=1e-12):
-        """Steady state on the mean track (straight: rest; curve: steady curving).
+        """Steady state on the mean track (straight: the static spin forces; curve: steady curving).
 
-        On a curve the constant creepages ``zeta a/(2 R_0)`` and the load transfer
-        give static creep forces, axle twist and Hertz deflections; each wheelset
-        then turns at a constant extra rate (rigid torsion velocity) that makes its
-        two longitudinal creep forces cancel.  Solved by fixed-point iteration on
-        the elastic coordinates with the nonlinear Hertz and creep laws.
+        On a curve the constant creepages ``zeta a/(2 R_0)``, the load transfer and
+        (with the lateral subsystem) the lateral curving load of (3.3) give static
+        creep forces, axle twist, Hertz deflections, lateral offsets and possibly
+        flange contact; each wheelset turns at a constant extra rate (rigid
+        torsion velocity) that makes its two longitudinal creep forces cancel.  On
+        straight track the constant spin of the cones (Sec. 3) gives static
+        lateral forces, opposite on the two wheels.  The car body (infinite
+        inertia, Sec. 2) sits where its secondary springs carry its share of the
+        curving load, ``k_sec (y_car - y_5B) = m_car/2 a_nc``.
+
+        Solved on the contact quantities (approach, ``Delta y``, yaw per wheel):
+        the elastic modal coordinates are ``K^-1`` of the generalized forces, the
+        contact quantities their projections; the fixed point is found by a
+        damped Newton iteration (finite-difference Jacobian of the 12 contact
+        quantities), the car position by an outer iteration.
 
         Parameters
         ----------
         iterations : int
-            Maximum iterations.
+            Maximum outer iterations (car-body position).
         tol : float
-            Convergence bound on the relative change of the state.
+            Convergence bound (m) on the car-body position.
 
         Returns
         -------
         ndarray (2N,)
             ``[r, r']`` to start :meth:`run` from.
         """
+        if self._static is not None and self._static[1] == (iterations, tol):
+            return self._static[0].copy()
+        out = self._solve_static(iterations, tol)
+        self._static = (out, (iterations, tol))
+        return out.copy()
+
+    def _static_forces(self, sc):
+        """Elastic coordinates and rigid rotation rates for the contact quantities ``sc`` (12,)."""
         import scipy.optimize
 
         N, mm = self.N, self.modal
-        rigid = [mm.n_bending, mm.n_bending + mm._nt1]
-        el = np.ones(N, dtype=bool)
-        el[rigid] = False
-        r = np.zeros(N)
+        rigid = self._rigid
+        dl = sc[:4]
+        Q = self._hertz_law(dl)                     # the mean track, no roughness
+        sr = np.concatenate([dl, sc[4:12]])
+        xi0, eta, phi, u = self._kinematics(sr)
+        xi = xi0.copy()
         rd = np.zeros(N)
-        if math.isinf(self.curve_radius) and not np.any(self.f_const):
+        for w in (0, 2):                            # the wheelset's common creepage shift
+            sl = slice(w, w + 2)
+
+            def net(sft, w=w, sl=sl):
+                return float(np.sum(self._tangential(Q[sl], xi0[sl] + sft, eta[sl], phi[sl])[0]))
+
+            lim = 10.0 * max(np.max(np.abs(xi0[sl])), 1e-9)
+            if abs(net(0.0)) < 1e-9 * self.Q0:
+                sft = 0.0
+            else:
+                while net(-lim) * net(lim) > 0 and lim < 1.0:
+                    lim *= 4.0
+                sft = scipy.optimize.brentq(net, -lim, lim, xtol=1e-16)
+            xi[sl] = xi0[sl] + sft
+            k = rigid[w // 2]
+            rd[k] = sft * self.v0 / (self.r0 * self.Et[w, k])
+        Fx, Fy, Mz = self._tangential(Q, xi, eta, phi)
+        Ffl, _ = self._flange(Q, u) if self.lateral else (self._z4, None)
+        gen = self.f_const + Fx @ self.Ec - (Q - self.Q0 - self.k_c * dl) @ self.Erel \
+            - self.C_nc @ rd
+        if self.lateral:
+            gen = gen + (Fy + Ffl) @ self.Edy + Mz @ self.Epsi
+        r = np.where(self._el, gen / np.where(self._el, self.Kd, 1.0), 0.0)
+        return r, rd
+
+    def _solve_static(self, iterations=60, tol=1e-12):
+        import scipy.optimize
+
+        N, mm = self.N, self.modal
+        self._rigid = [mm.n_bending, mm.n_bending + mm._nt1]
+        self._el = np.ones(N, dtype=bool)
+        self._el[self._rigid] = False
+        if not np.any(self._f_vert) and self.lateral_force == 0.0 and (
+                self.creep == "none" or not self.lateral):
             return np.zeros(2 * N)
-        for _ in range(iterations):
-            dl = self.Erel @ r
-            Q = self._hertz_law(dl)                 # the mean track, no roughness
-            xi = self.xi_curve.copy()
-            for w in (0, 2):                        # the wheelset's common creepage shift
-                def net(sft, w=w):
-                    return float(np.sum(self._creep_force(Q, np.where(
-                        np.isin(np.arange(4), (w, w + 1)), self.xi_curve + sft, self.xi_curve))[w:w + 2]))
-                lim = 10.0 * max(abs(self.xi_curve[w]), 1e-9)
-                sft = 0.0 if abs(net(0.0)) < 1e-9 * self.Q0 else scipy.optimize.brentq(net, -lim, lim,
-                                                                                           xtol=1e-16)
-                xi[w:w + 2] = self.xi_curve[w:w + 2] + sft
-                # rigid rotation rate giving r0 theta' = sft v0
-                k = rigid[w // 2]
-                rd[k] = sft * self.v0 / (self.r0 * self.Et[w, k])
-            F = self._creep_force(Q, xi)
-            # F is the whole creep force (its linear part included), so C without creep
-            gen = self.f_const + F @ self.Ec - (Q - self.Q0 - self.k_c * dl) @ self.Erel \
-                - self.C_nc @ rd
-            new = np.zeros(N)
-            new[el] = gen[el] / self.Kd[el]
-            done = np.max(np.abs(new - r)) <= tol * max(np.max(np.abs(new)), 1e-30)
-            r = new
+        S = np.vstack([self.Erel, self.Edy, self.Eyaw])
+
+        def resid(sc):
+            return sc - S @ self._static_forces(sc)[0]
+
+        sc = np.zeros(12)
+        a_hc = mm.bogie.car_body_half_mass * self.lateral_acceleration
+        y_car = 0.0
+        self._set_car(0.0)
+        for _ in range(max(1, iterations) if self.lateral_force != 0.0 else 1):
+            sc = _newton(resid, sc)
+            if self.lateral_force == 0.0:
+                break
+            r, _ = self._static_forces(sc)
+            new = float(self.Ey5 @ r) + a_hc / self._k_sec
+            done = abs(new - y_car) <= tol
+            y_car = new
+            self._set_car(y_car)
             if done:
                 break
+        r, rd = self._static_forces(sc)
         return np.concatenate([r, rd])
 
     def _setup_track(self):
         tm = self.modal.track_model
         iv = tm.vertical_indices()
-        B = np.array([self.modal.shape(f"track/{DOF_NAMES[i]}") for i in iv])   # (12, N)
+        # the lateral track DOFs of (3.6)_1 vary with the sleeper passing like the vertical ones
+        ia = np.concatenate([iv, tm.lateral_indices()]) if self.lateral else iv
+        B = np.array([self.modal.shape(f"track/{DOF_NAMES[i]}") for i in ia])   # (12 or 26, N)
         A0, A1, A2 = tm.assemble(0.0, 0.0), tm.assemble(1.0, 0.0), tm.assemble(0.0, 1.0)
-        ix = np.ix_(iv, iv)
+        ix = np.ix_(ia, ia)
         d1 = [(A1[k] - A0[k])[ix] for k in range(3)]
         d2 = [(A2[k] - A0[k])[ix] for k in range(3)]
         self._tm = tm
@@ -274,9 +478,10 @@ class Simulation:
         f0 = np.zeros(len(iv))
         for w in WHEELS:
             f0[names.index(RAIL_UNDER[w].split("/")[1])] += self.Q0
-        zs = np.linalg.solve(Km[ix], f0)
+        zs = np.linalg.solve(Km[np.ix_(iv, iv)], f0)
         self.z_static = zs
-        self.fK = [-(B.T @ (d[2] @ zs)) for d in (d1, d2)]
+        za = np.concatenate([zs, np.zeros(len(ia) - len(iv))])
+        self.fK = [-(B.T @ (d[2] @ za)) for d in (d1, d2)]
 
     def _setup_unbalance(self):
         bogie, mm = self.modal.bogie, self.modal
@@ -325,7 +530,7 @@ class Simulation:
 
     # ------------------------------------------------------------------ physics
     def contact_state(self, t, r, rd):
-        """Normal forces, creepages and creep forces of the four wheels.
+        """Normal forces, creepages, creep forces, flange and slips of the four wheels.
 
         Parameters
         ----------
@@ -337,17 +542,38 @@ class Simulation:
         Returns
         -------
         dict
-            ``Q, delta, xi, Fx, slip`` (arrays of 4).
+            Arrays of 4 (wheel order of :data:`bogietrack.modal.WHEELS`): ``Q,
+            delta, xi, eta, phi`` (creepages of Sec. 3), ``Fx, Fy`` (creep forces on
+            the wheel, N), ``Mz`` (spin moment, N m), ``F_flange`` (flange force on
+            the wheel along +y, N), ``flange`` (bool, contact in the fillet),
+            ``dy`` (``Delta y`` of Sec. 3), ``y_wheel``, ``y_rail`` (lateral
+            displacements of the wheel ring and of the rail head, m), ``slip``
+            (resultant, ``|F_lin| / (3 mu Q)``) and its parts ``slip_x, slip_y,
+            slip_spin``.
         """
-        dlt = self.Erel @ r
+        sr = self._Sr @ r
+        sv = self._Sv @ rd
+        dlt = sr[:4]
         Q = self._normal_force(t, dlt)
-        vc = self.Ec @ rd
-        xi = vc / self.v0 + self.xi_curve
-        Fx = self._creep_force(Q, xi)
+        xi, eta, phi, u = self._kinematics(sr, sv)
+        Fx, Fy, Mz = self._tangential(Q, xi, eta, phi)
+        if self.creep == "linear":
+            Fx = -self.lin_creep[0] * xi
+        Ffl, on = self._flange(Q, u) if self.lateral else (self._z4, np.zeros(4, dtype=bool))
         qq = np.maximum(Q, 0.0)
-        lin = self.contact._kx * np.cbrt(qq) ** 2 * np.abs(xi)
-        slip = np.where(qq > 0, lin / (3.0 * self.contact.mu * np.maximum(qq, 1e-300)), 0.0)
-        return {"Q": Q, "delta": dlt, "xi": xi, "Fx": Fx, "slip": slip}
+        c = self.contact
+        q23 = np.cbrt(qq) ** 2
+        lx = c._kx * q23 * xi
+        ly = c._ky * q23 * eta
+        ls = c._ks * qq * phi
+        den = np.where(qq > 0, 3.0 * c.mu * np.maximum(qq, 1e-300), np.inf)
+        slip = np.hypot(lx, ly + ls) / den
+        return {"Q": Q, "delta": dlt, "xi": xi, "eta": eta, "phi": phi, "Fx": np.asarray(Fx),
+                "Fy": np.asarray(Fy) + 0.0 * Q, "Mz": np.asarray(Mz) + 0.0 * Q, "F_flange": Ffl,
+                "flange": on, "dy": sr[4:8] if self.lateral else np.zeros(4),
+                "y_wheel": self.Ey6 @ r, "y_rail": (self.Ey3 + self.s0 * self.Ey4) @ r,
+                "slip": slip, "slip_x": np.abs(lx) / den, "slip_y": np.abs(ly) / den,
+                "slip_spin": np.abs(ls) / den}
 
     def _normal_force(self, t, dlt):
         """Wheel-rail normal forces for the relative displacements ``dlt`` (4,) at time t."""
@@ -377,20 +603,34 @@ class Simulation:
         if not math.isfinite(y.sum()):
             return self._nonfinite(t, y)
         r, rd = y[:N], y[N:]
-        sr = self._Sr @ r                    # Erel r (4), theta at the rings (n_u)
-        sv = self._Sv @ rd                   # Ec r' (4), theta' at the rings (n_u)
+        sr = self._Sr @ r                    # Erel r (4), [Edy r, Eyaw r (8)], theta at the rings
+        sv = self._Sv @ rd                   # Ec r' (4), [Edy r' (4)], theta' at the rings
         Q = self._normal_force(t, sr[:4])
         coef = np.zeros(self._ng)
         coef[:4] = -(Q - self.Q0 - self.k_c * sr[:4])
+        if self.lateral:
+            xi, eta, phi, u = self._kinematics(sr, sv)
         if self.creep == "nonlinear":
             f = self.f_const - self.Kd * r - self.C_nc @ rd
-            coef[4:8] = self.contact.creep_forces(Q, sv[:4] / self.v0 + self.xi_curve, self._z4,
-                                                  self._z4)[0]
+            if self.lateral:
+                coef[4:8], Fy, coef[12:16] = self.contact.creep_forces(Q, xi, eta, phi)[:3]
+            else:
+                coef[4:8] = self.contact.creep_forces(Q, sv[:4] / self.v0 + self.xi_curve, self._z4,
+                                                      self._z4)[0]
         elif self.creep == "linear":
             f = self.f_const - self.Kd * r - self.C_lin @ rd
             coef[4:8] = self._lin_curve
+            if self.lateral:
+                kx, ky, ks, km = self.lin_creep
+                if self.kinematic_coupling:
+                    coef[4:8] += kx * self.zeta * self.cone * sr[4:8] / self.r0
+                Fy = -ky * eta - ks * phi
+                coef[12:16] = ks * eta - km * phi
         else:
             f = self.f_const - self.Kd * r - self.C_nc @ rd
+            Fy = self._z4
+        if self.lateral:
+            coef[8:12] = Fy + self._flange(Q, u)[0]
         M = None
         if self.parametric:
             x = self._px * t
@@ -402,11 +642,12 @@ class Simulation:
             M = self._eye + a1 * self.dM[0] + a2 * self.dM[1]
         if self.unbalance and self._unb:
             nu = len(self._unb)
-            ang = self.Omega * t + sr[4:] + self.U_ph
+            iu = self._iu
+            ang = self.Omega * t + sr[self._ir:] + self.U_ph
             s, c = np.sin(ang), np.cos(ang)
-            w2 = self.U_me * (self.Omega + sv[4:]) ** 2
-            coef[8:8 + nu] = w2 * s
-            coef[8 + nu:] = w2 * c
+            w2 = self.U_me * (self.Omega + sv[self._iv:]) ** 2
+            coef[iu:iu + nu] = w2 * s
+            coef[iu + nu:] = w2 * c
             P = ((self.U_me * c) @ self._UuUt - (self.U_me * s) @ self._UwUt).reshape(N, N)
             M = (self._eye if M is None else M) + P + P.T
         f += coef @ self._G
@@ -492,6 +733,37 @@ class Simulation:
         else:
             msg = sol.message
         return SimulationResult.from_solution(self, sol.t, sol.y, ok, msg, sol.nfev)
+
+
+def _newton(resid, x, tol=1e-15, iterations=60):
+    """Damped Newton iteration for ``resid(x) = 0`` (x in metres), finite-difference Jacobian."""
+    F = resid(x)
+    n = x.size
+    for _ in range(iterations):
+        nf = np.max(np.abs(F))
+        if nf <= tol:
+            return x
+        J = np.empty((n, n))
+        for j in range(n):
+            h = 1e-9 + 1e-7 * abs(x[j])
+            e = np.zeros(n)
+            e[j] = h
+            J[:, j] = (resid(x + e) - F) / h
+        dx = np.linalg.solve(J, F)
+        lam = 1.0
+        for _ in range(30):
+            xn = x - lam * dx
+            Fn = resid(xn)
+            if np.max(np.abs(Fn)) < nf:
+                break
+            lam *= 0.5
+        else:
+            break
+        x, F = xn, Fn
+    if np.max(np.abs(F)) > 1e-11:
+        raise ParameterError("static state", f"residual {np.max(np.abs(F)):.3g} m",
+                             "a converged steady state (check the curve, the cant and the speed)")
+    return x
 
 
 class _FiniteEvent:

@@ -12,6 +12,8 @@ from .results import _figure, _save
 __all__ = ["SimulationResult"]
 
 WHEEL_LABELS = ("ws1 left", "ws1 right", "ws2 left", "ws2 right")
+_LATERAL = ("slip_x", "slip_y", "slip_spin", "Fy", "Mz", "F_flange", "flange", "dy", "y_wheel",
+            "y_rail")
 
 
 @dataclass
@@ -28,13 +30,30 @@ class SimulationResult:
     Fx : numpy.ndarray (4, nt)
         Longitudinal creep forces (N).
     slip : numpy.ndarray (4, nt)
-        Tangential slip relative to full slip (= 1), ``|F_lin| / (3 mu Q)``.
+        Resultant tangential slip relative to full slip (= 1), ``|F_lin| / (3 mu Q)``
+        with ``F_lin`` Kalker's linear force of all three creepages.
     torque : numpy.ndarray (4, nt)
         Axle torque (N m) between each wheel and the adjacent brake disk, same order.
     u, w : numpy.ndarray (4, nt)
         Vertical (down) and longitudinal dynamic displacements of the wheel centres (m).
     r : numpy.ndarray (N, nt)
         Modal coordinates (velocities are not kept).
+    slip_x, slip_y, slip_spin : numpy.ndarray (4, nt)
+        Parts of ``slip``: longitudinal ``|F_lin,x|``, lateral ``|F_lin,y(nu_y)|`` and
+        spin ``|F_lin,y(nu_0z)|`` over ``3 mu Q``.
+    Fy : numpy.ndarray (4, nt)
+        Lateral creep force on the wheel (N, along +y, spin part included).
+    Mz : numpy.ndarray (4, nt)
+        Spin moment on the wheel (N m), imaginary part of (3.2)_7.
+    F_flange : numpy.ndarray (4, nt)
+        Elastic flange-fillet force of (2.3) on the wheel (N, along +y).
+    flange : numpy.ndarray (4, nt) of bool
+        Contact in the flange fillet.
+    dy : numpy.ndarray (4, nt)
+        ``Delta y`` of Sec. 3 (wheel minus rail, m).
+    y_wheel, y_rail : numpy.ndarray (4, nt)
+        Lateral dynamic displacements of the wheel ring ``y_6`` and of the rail
+        head ``y_3 + s_0 y_4`` (m).
     success : bool
         False if the integration stopped early.
     message : str
@@ -54,17 +73,29 @@ class SimulationResult:
     success: bool
     message: str
     info: dict = field(default_factory=dict)
+    slip_x: np.ndarray = None
+    slip_y: np.ndarray = None
+    slip_spin: np.ndarray = None
+    Fy: np.ndarray = None
+    Mz: np.ndarray = None
+    F_flange: np.ndarray = None
+    flange: np.ndarray = None
+    dy: np.ndarray = None
+    y_wheel: np.ndarray = None
+    y_rail: np.ndarray = None
 
     @classmethod
     def from_solution(cls, sim, t, y, success, message, nfev):
         """Build from a :class:`bogietrack.simulate.Simulation` and solver arrays."""
         N = sim.N
         r, rd = y[:N], y[N:]
-        Q = np.empty((4, t.size))
-        Fx, slip = np.empty_like(Q), np.empty_like(Q)
+        names = ("Q", "Fx", "slip") + _LATERAL
+        out = {k: np.empty((4, t.size)) for k in names}
         for k, tk in enumerate(t):
             cs = sim.contact_state(tk, r[:, k], rd[:, k])
-            Q[:, k], Fx[:, k], slip[:, k] = cs["Q"], cs["Fx"], cs["slip"]
+            for name in names:
+                out[name][:, k] = cs[name]
+        out["flange"] = out["flange"].astype(bool)
         mm = sim.modal
         info = {"track": mm.track.name, "bogie": mm.bogie.name, "v0_m_per_s": mm.v0,
                 "Omega_rad_per_s": mm.Omega, "sleeper_frequency_hz": mm.v0 / mm.track.sleeper_spacing,
@@ -73,9 +104,14 @@ class SimulationResult:
                 "basis_f_max_hz": mm.f_max, "hertz": sim.hertz, "creep": sim.creep,
                 "parametric": sim.parametric, "unbalance": sim.unbalance, "rhs_evaluations": int(nfev),
                 "curve_radius_m": None if np.isinf(sim.curve_radius) else sim.curve_radius,
-                "cant_m": sim.cant, "unbalanced_lateral_acceleration_m_per_s2": sim.lateral_acceleration}
-        return cls(t, Q, Fx, slip, sim.Etorque @ r, sim.Eu @ r, sim.Ew @ r, r, bool(success),
-                   str(message), info)
+                "cant_m": sim.cant, "unbalanced_lateral_acceleration_m_per_s2": sim.lateral_acceleration,
+                "lateral": sim.lateral, "kinematic_coupling": sim.kinematic_coupling,
+                "n_lateral_track_modes": mm.n_lateral_track, "n_lateral_bogie_modes": mm.n_lateral_bogie,
+                "lateral_curving_load_n": sim.lateral_force,
+                "car_body_lateral_position_m": sim._y_car}
+        return cls(t, out["Q"], out["Fx"], out["slip"], sim.Etorque @ r, sim.Eu @ r, sim.Ew @ r, r,
+                   bool(success), str(message), info,
+                   **{k: out[k] for k in _LATERAL})
 
     def window(self, t_from):
         """Index mask of the times ``t >= t_from`` (e.g. after the start transient)."""
@@ -101,8 +137,13 @@ class SimulationResult:
         t0 = self.t[0] + 0.5 * (self.t[-1] - self.t[0]) if t_from is None else t_from
         m = self.window(t0)
         out = {}
-        for name in ("Q", "torque", "slip", "u", "w", "Fx"):
+        for name in ("Q", "torque", "slip", "u", "w", "Fx") + _LATERAL:
+            if getattr(self, name, None) is None:
+                continue
             x = getattr(self, name)[:, m]
+            if name == "flange":
+                out[name] = {"any": x.any(axis=1).tolist(), "fraction": x.mean(axis=1)}
+                continue
             amp = 0.5 * (x.max(axis=1) - x.min(axis=1))
             mean = x.mean(axis=1)
             d = {"mean": mean, "amplitude": amp, "max": x.max(axis=1), "min": x.min(axis=1),
@@ -129,7 +170,8 @@ class SimulationResult:
         -------
         Path
         """
-        arrays = {k: getattr(self, k) for k in ("t", "Q", "Fx", "slip", "torque", "u", "w", "r")}
+        arrays = {k: getattr(self, k) for k in ("t", "Q", "Fx", "slip", "torque", "u", "w", "r")
+                  + _LATERAL if getattr(self, k, None) is not None}
         return _save(path, self.to_dict(), arrays)
 
     def plot(self, path=None, wheels=(1, 3), t_from=None):
