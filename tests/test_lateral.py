@@ -1,0 +1,348 @@
+"""The lateral subsystem of the time simulation: (3.6) modes, creepages of Sec. 3, flange (2.3).
+
+Independent checks (issue: whole model in the time simulation):
+(a) mirror: a right curve is the mirror image of the left curve;
+(b) quasi-static curving: the wheel-rail lateral forces balance the curving load;
+(c) linear creep, no flange, frozen track: steady response to a harmonic lateral
+    force = the frequency-domain solution of the same linear system, built here
+    from the modal matrices and Kalker's coefficients;
+(d) undamped, creep off, flange contact: energy (with the flange potential from a
+    quadrature of the contact module's k_A) is conserved;
+(e) the flange force is the integral of k_A of (2.3);
+(f) kinematic coupling on: a free wheelset oscillates with Klingel's wavelength.
+"""
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+import scipy.integrate
+
+import bogietrack as bt
+from bogietrack.contact import hertz, lateral_contact_stiffness
+from bogietrack.errors import ParameterError
+from bogietrack.kalker import kalker_coefficients
+from bogietrack.lateral import (LATERAL_BOGIE_NAMES, flange_force, klingel_wavelength,
+                                lateral_bogie_matrices)
+from bogietrack.modal import ModalModel
+from bogietrack.simulate import Simulation
+
+BOGIE = bt.presets.bogie("25ANa")
+HARD = bt.presets.track("hard")
+W = BOGIE.wheel
+DY0 = -(W.y_0 - W.y_f)
+
+
+@pytest.fixture(scope="module")
+def modal():
+    return ModalModel(BOGIE, HARD, v0=75.6, f_max=600.0, lateral=True)
+
+
+# ---------------------------------------------------------------- modal set
+def test_lateral_modes_in_the_basis(modal):
+    """Mass-normalised lateral modes: M = I, K = diag(omega^2) of the physical matrices (3.6)."""
+    assert modal.n_lateral_bogie == 7 and 0 < modal.n_lateral_track <= 14
+    Mb, Db, Kb = lateral_bogie_matrices(modal.bm.wheelset, BOGIE)
+    P = modal.Phi_lb
+    assert np.allclose(P.T @ Mb @ P, np.eye(7), atol=1e-10)
+    o = modal._lat_offset + modal.n_lateral_track
+    assert np.allclose(P.T @ Kb @ P, np.diag(modal.omega_m[o:] ** 2), rtol=1e-9,
+                       atol=1e-6 * modal.omega_m[o:].max() ** 2)
+    # the frame on the secondary springs alone moves the wheelsets with it: statics
+    f = np.zeros(7)
+    f[0] = 1e4
+    y = np.linalg.solve(Kb, f)
+    assert y[0] == pytest.approx(1e4 / (2 * BOGIE.secondary.ky), rel=1e-12)
+    assert np.allclose(y[1:], y[0], rtol=1e-12)
+    # without lateral=True the vertical model is untouched
+    assert ModalModel(BOGIE, HARD, v0=75.6, f_max=300.0).n_lateral == 0
+    with pytest.raises(ParameterError, match="bogie/y_5B"):
+        ModalModel(BOGIE, HARD, v0=75.6, f_max=300.0).shape("bogie/y_5B")
+    assert LATERAL_BOGIE_NAMES[0] == "y_5B"
+
+
+# ---------------------------------------------------------------- (e) flange
+def test_flange_force_is_the_integral_of_k_A():
+    """(e) F_A(dy) = int_dy^dy0 k_A; dF/d(dy) = -k_A; F continuous (0) and k_A ~ 0 at dy0."""
+    kc = 1.2e9
+    for dy in (DY0 - 1e-4, DY0 - 1e-3, DY0 - 2.5e-3, DY0 - 3.9e-3):
+        ref, _ = scipy.integrate.quad(
+            lambda v: lateral_contact_stiffness(kc, v, DY0, W.cone_angle, W.a_p, W.b_p),
+            dy, DY0, epsabs=0, epsrel=1e-12, limit=200)
+        got = flange_force(kc, dy, DY0, W.cone_angle, W.a_p, W.b_p)
+        assert got == pytest.approx(ref, rel=1e-9)
+        h = 1e-8
+        dF = (flange_force(kc, dy + h, DY0, W.cone_angle, W.a_p, W.b_p)
+              - flange_force(kc, dy - h, DY0, W.cone_angle, W.a_p, W.b_p)) / (2 * h)
+        kA = lateral_contact_stiffness(kc, dy, DY0, W.cone_angle, W.a_p, W.b_p)
+        assert -dF == pytest.approx(kA, rel=1e-5)
+    # at the start of the fillet: force 0, k_A = k_C sin(arctan(delta - tan delta)) ~ -k_C delta^3/3
+    assert flange_force(kc, DY0, DY0, W.cone_angle, W.a_p, W.b_p) == 0.0
+    assert flange_force(kc, DY0 + 1e-3, DY0, W.cone_angle, W.a_p, W.b_p) == 0.0
+    k_in = lateral_contact_stiffness(kc, DY0 - 1e-12, DY0, W.cone_angle, W.a_p, W.b_p)
+    assert abs(k_in) < 1.01 * kc * W.cone_angle ** 3 / 3
+    # the force grows monotonically into the flange (beyond its tiny negative entry)
+    F = flange_force(kc, DY0 - np.linspace(2e-4, 6e-3, 50), DY0, W.cone_angle, W.a_p, W.b_p)
+    assert np.all(np.diff(F) > 0)
+    with pytest.raises(ParameterError, match="dy0"):
+        flange_force(kc, -0.02, 0.01, W.cone_angle, W.a_p, W.b_p)
+
+
+def test_klingel_wavelength_formula():
+    assert klingel_wavelength(0.46, 1.5, 0.045) == pytest.approx(
+        2 * math.pi * math.sqrt(0.46 * 1.5 / (2 * math.tan(0.045))))
+    with pytest.raises(ParameterError, match="cone_angle"):
+        klingel_wavelength(0.46, 1.5, 0.0)
+
+
+# ---------------------------------------------------------------- (a), (b) curves
+CURVE = dict(curve_radius=4000.0, cant=0.06)
+
+
+def _outputs(res):
+    return {k: getattr(res, k) for k in ("Q", "Fx", "Fy", "F_flange", "dy", "slip", "Mz", "y_rail")}
+
+
+@pytest.fixture(scope="module")
+def left_right(modal):
+    out = []
+    for sgn in (1.0, -1.0):
+        sim = Simulation(modal, curve_radius=sgn * 4000.0, cant=0.06)
+        out.append((sim, sim.run(0.008, n_out=81)))
+    return out
+
+
+def test_right_curve_is_the_mirror_of_the_left_curve(left_right):
+    """(a) R0 -> -R0: left and right wheels swap; lateral quantities change sign (1e-8)."""
+    (sl, left), (sr, right) = left_right
+    assert left.success and right.success
+    swap = [1, 0, 3, 2]
+    sign = {"Q": 1, "Fx": 1, "slip": 1, "Fy": -1, "F_flange": -1, "dy": -1, "Mz": -1, "y_rail": -1}
+    a, b = _outputs(left), _outputs(right)
+    for k, s in sign.items():
+        scale = np.max(np.abs(a[k]))
+        assert scale > 0, k
+        assert np.max(np.abs(a[k] - s * b[k][swap])) < 1e-8 * scale, k
+    assert np.array_equal(left.flange, right.flange[swap])
+    assert left.flange[1].all() and not left.flange[0].any()      # outer (right) wheel flanging
+
+
+def test_quasi_static_curving_equilibrium(left_right):
+    """(b) Static state: wheel-rail lateral forces + curving load = 0 (1e-3 of the car-half weight)."""
+    g = 9.81
+    for sim, _ in left_right:
+        y0 = sim.static_state()
+        cs = sim.contact_state(0.0, y0[:sim.N], y0[sim.N:])
+        b = BOGIE
+        load = (b.car_body_half_mass + b.frame.mass) * (
+            sim.v0 ** 2 / sim.curve_radius - math.copysign(g * sim.cant / HARD.rail_spacing,
+                                                           sim.curve_radius))
+        assert abs(load) > 1e4
+        total = np.sum(cs["Fy"] + cs["F_flange"])
+        assert abs(total + load) < 1e-3 * b.car_body_half_mass * g
+        # the flange carries most of it, on the outer wheels of both wheelsets
+        outer = [1, 3] if sim.curve_radius > 0 else [0, 2]
+        assert np.all(cs["flange"][outer]) and not np.any(cs["flange"][[1, 3] if outer == [0, 2]
+                                                                      else [0, 2]])
+        assert abs(np.sum(cs["F_flange"])) > 0.3 * abs(load)
+        # flange force of the simulation = k_C(Q) times the integral of (2.3)
+        for k in outer:
+            kc = 1.5 * sim.Q0 ** (2 / 3) * cs["Q"][k] ** (1 / 3) / sim.delta0
+            dyp = -sim.zeta[k] * cs["dy"][k]
+            ref, _ = scipy.integrate.quad(lambda v: lateral_contact_stiffness(
+                kc, v, DY0, W.cone_angle, W.a_p, W.b_p), dyp, DY0, epsrel=1e-12)
+            assert abs(cs["F_flange"][k]) == pytest.approx(ref, rel=1e-8)
+
+
+def test_curving_state_stays_put(modal):
+    """The solved quasi-static curving state is an equilibrium of the RHS (no excitation, 20 ms)."""
+    sim = Simulation(modal, curve_radius=-1800.0, cant=0.08, parametric=False, unbalance=False)
+    res = sim.run(0.02, n_out=21)
+    assert res.success
+    assert np.max(np.abs(res.Q - res.Q[:, :1])) < 1e-4 * sim.Q0
+    assert np.max(np.abs(res.dy - res.dy[:, :1])) < 1e-7
+    assert res.flange[[0, 2]].all()                                   # right curve: left wheels
+
+
+# ---------------------------------------------------------------- (c) frequency domain
+def test_harmonic_lateral_force_matches_frequency_domain(modal):
+    """(c) Linear creep (coefficients at Q0), linear Hertz, frozen track, no flange.
+
+    The linear system is rebuilt here: lateral creep damping ``G a b C22 / v0``
+    on ``Delta y'``, the spin moment of the lateral creepage ``G (ab)^{3/2} C23 / v0``
+    on the ring rotation psi (imaginary part of (3.2)_7), Kalker's coefficients at
+    the static load; the modal K, C, G of the basis.
+    """
+    sim = Simulation(modal, hertz="linear", creep="linear", parametric=False, unbalance=False,
+                     force=lambda t: {"bogie/y_71W": F * math.cos(w * t)})
+    F, f0 = 2e3, 14.0
+    w = 2 * math.pi * f0
+    rail = HARD.rail
+    h = hertz(sim.Q0, W.radius, rail.head_radius, rail.E, rail.nu, W.transverse_radius)
+    c11, c22, c23, _ = kalker_coefficients(float(h.a / h.b), rail.nu)
+    ab = float(h.a * h.b)
+    cy = rail.G * ab * c22 / sim.v0
+    cs = rail.G * ab ** 1.5 * c23 / sim.v0
+    C = modal.C + modal.G + cy * sim.Edy.T @ sim.Edy - cs * sim.Epsi.T @ sim.Edy
+    H = modal.K - w ** 2 * np.eye(modal.N) + 1j * w * C
+    R = np.linalg.solve(H, F * modal.shape("bogie/y_71W"))
+    ys = sim.static_state()
+    y0 = ys + np.concatenate([R.real, (1j * w * R).real])
+    res = sim.run(0.04, y0=y0, rtol=1e-10, n_out=161)
+    assert res.success and not res.flange.any()
+    ex = np.real(np.outer(sim.Edy @ R, np.exp(1j * w * res.t)))
+    dy = res.dy - (sim.Edy @ ys[:sim.N])[:, None]
+    assert np.max(np.abs(ex)) > 1e-5
+    assert np.max(np.abs(dy - ex)) < 1e-4 * np.max(np.abs(ex))
+    # the lateral creep force is a damper on Delta y'
+    fy = np.real(np.outer(sim.Edy @ (1j * w * R), np.exp(1j * w * res.t))) * (-cy)
+    fy0 = sim.contact_state(0.0, ys[:sim.N], ys[sim.N:])["Fy"][:, None]   # static spin part
+    assert np.max(np.abs(res.Fy - fy0 - fy)) < 1e-4 * np.max(np.abs(fy))
+
+
+# ---------------------------------------------------------------- (d) energy
+def test_energy_conserved_undamped_with_flange():
+    """(d) No damping, creep off, linear Hertz: modal energy + flange potential conserved.
+
+    The flange potential ``k_C int_u^0 (v - u) k_A(v)/k_C dv`` is computed by
+    quadrature of the contact module's k_A of (2.3).
+    """
+    mm = ModalModel(BOGIE, HARD, v0=75.6, f_max=400.0, creep=False, lateral=True)
+    mm.C[:] = 0.0
+    sim = Simulation(mm, hertz="linear", creep="none", parametric=False, unbalance=False)
+    N = mm.N
+    e = mm.shape("bogie/y_71W")
+    y0 = np.zeros(2 * N)
+    y0[N:] = 2.0 * e / np.dot(e, e)            # lateral kick of wheelset 1, 2 m/s to the right
+    t_end = 0.04
+    sol = scipy.integrate.solve_ivp(sim.rhs, (0, t_end), y0, rtol=1e-10, atol=1e-13,
+                                    t_eval=np.linspace(0, t_end, 401), method="DOP853")
+    assert sol.status == 0
+    r, rd = sol.y[:N], sol.y[N:]
+    dyp = -sim.zeta[:, None] * (sim.Edy @ r)
+    assert np.min(dyp[1]) < DY0 - 5e-4          # the right wheel runs into the fillet
+
+    def pot(d):
+        if d >= DY0:
+            return 0.0
+        return scipy.integrate.quad(lambda v: (v - d) * lateral_contact_stiffness(
+            sim.k_c, v, DY0, W.cone_angle, W.a_p, W.b_p), d, DY0, epsrel=1e-12)[0]
+
+    V = np.array([[pot(d) for d in row] for row in dyp]).sum(axis=0)
+    E = 0.5 * np.sum(rd ** 2, axis=0) + 0.5 * np.sum(mm.omega_m[:, None] ** 2 * r ** 2, axis=0) + V
+    assert V.max() > 0.02 * E[0]                 # the flange stores part of the energy
+    assert np.max(np.abs(E - E[0])) < 1e-6 * E[0]
+
+
+# ---------------------------------------------------------------- straight track
+def test_straight_track_left_equals_right_and_static_spin(modal):
+    """Straight track: wheels mirror each other; the cone's spin gives the constant slip part."""
+    sim = Simulation(modal)
+    res = sim.run(0.01, n_out=101)
+    assert res.success
+    for k in ("Q", "slip", "slip_spin"):
+        x = getattr(res, k)
+        assert np.max(np.abs(x[0] - x[1])) < 1e-8 * np.max(np.abs(x)), k
+    assert np.max(np.abs(res.Fy[0] + res.Fy[1])) < 1e-8 * np.max(np.abs(res.Fy))
+    # static spin slip |ks Q phi|/(3 mu Q) with Kalker's C23 at the static load
+    rail = HARD.rail
+    h = hertz(sim.Q0, W.radius, rail.head_radius, rail.E, rail.nu)
+    c23 = kalker_coefficients(float(h.a / h.b), rail.nu)[2]
+    s_spin = rail.G * float(h.a * h.b) ** 1.5 * c23 * (W.cone_angle / W.radius) / (
+        3 * HARD.friction_coefficient * sim.Q0)
+    y0 = sim.static_state()
+    cs = sim.contact_state(0.0, y0[:sim.N], y0[sim.N:])
+    assert cs["slip_spin"] == pytest.approx(np.full(4, s_spin), rel=1e-3)
+    assert not res.flange.any()
+
+
+def test_paper_creepages_as_printed(modal):
+    """nu_y = Delta y'/v0 and nu_0z = -delta zeta/r0 (no yaw, no rolling radius) unless coupled."""
+    sim = Simulation(modal, parametric=False, unbalance=False)
+    rng = np.random.default_rng(1)
+    r = 1e-5 * rng.standard_normal(sim.N)
+    rd = 1e-3 * rng.standard_normal(sim.N)
+    cs = sim.contact_state(0.0, r, rd)
+    assert np.allclose(cs["eta"], sim.Edy @ rd / sim.v0, rtol=1e-14, atol=0)
+    assert np.allclose(cs["xi"], sim.Ec @ rd / sim.v0, rtol=1e-14, atol=0)
+    assert np.allclose(cs["phi"], -W.cone_angle * np.array([-1, 1, -1, 1]) / W.radius)
+    kin = Simulation(modal, parametric=False, unbalance=False, kinematic_coupling=True)
+    ck = kin.contact_state(0.0, r, rd)
+    a = HARD.rail_spacing
+    yaw1 = (kin.Ew[1] - kin.Ew[0]) @ r / a
+    assert ck["eta"][0] == pytest.approx(cs["eta"][0] + yaw1, rel=1e-12)
+    assert ck["xi"][1] == pytest.approx(cs["xi"][1] - W.cone_angle * cs["dy"][1] / W.radius,
+                                        rel=1e-12)
+    with pytest.raises(ParameterError, match="kinematic_coupling"):
+        Simulation(modal, lateral=False, kinematic_coupling=True)
+
+
+def test_polach_law_forces_are_the_papers_contact_functions(modal):
+    """With the Polach law the forces are sigma times Kalker's linear ones: the paper's F10..F23.
+
+    Straight track (random state, all wheels on the tread) and the curve's outer,
+    flanging wheels (F10 and the fillet's contact angle); the elastic part
+    ``r0 k_A (dy - dy0)`` of F22 is the flange force, compared separately.
+    The curve's inner wheels are left out: they run 16 mm towards the tread's
+    outer edge, where (2.3) as printed (``|dy| >= |dy0|``) would put them in a
+    fillet that the conical tread does not have (docs/model.md).
+    """
+    from bogietrack.contact import paper_contact_functions
+
+    rail = HARD.rail
+    rng = np.random.default_rng(2)
+    for curve, wheels in (({}, range(4)), (CURVE, (1, 3))):
+        sim = Simulation(modal, creep_law="polach", parametric=False, unbalance=False, **curve)
+        y0 = sim.static_state()
+        r = y0[:sim.N] + (0.0 if curve else 1e-5 * rng.standard_normal(sim.N))
+        rd = y0[sim.N:] + 2e-3 * rng.standard_normal(sim.N)
+        cs = sim.contact_state(0.0, r, rd)
+        for k in wheels:
+            dyp = -sim.zeta[k] * cs["dy"][k]           # profile coordinate (fillet side < dy0)
+            p = paper_contact_functions(cs["Q"][k], sim.Ec[k] @ rd, dyp, sim.Edy[k] @ rd, v0=sim.v0,
+                                        zeta=sim.zeta[k], wheel_radius=W.radius,
+                                        rail_radius=rail.head_radius, E=rail.E, nu=rail.nu,
+                                        mu=HARD.friction_coefficient, rail_spacing=HARD.rail_spacing,
+                                        curve_radius=sim.curve_radius, cone_angle=W.cone_angle,
+                                        dy0=DY0, a_p=W.a_p, b_p=W.b_p, G=rail.G, method="polach")
+            assert cs["flange"][k] == bool(curve)
+            assert cs["phi"][k] == pytest.approx(p["nu_0z"], rel=1e-12)
+            # F_x on the wheel = -(F11 (w' + r0 theta') + F10)
+            assert cs["Fx"][k] == pytest.approx(-(p["F11"] * (sim.Ec[k] @ rd) + p["F10"]), rel=1e-9)
+            # r0 F_y = -Re(F22 + F23) without the elastic part, M_z = Im(F22 + F23)
+            tot = p["F22"] - W.radius * p["k_A"] * (dyp - DY0) + p["F23"]
+            assert cs["Fy"][k] * W.radius == pytest.approx(-tot.real, rel=1e-9)
+            assert cs["Mz"][k] == pytest.approx(tot.imag, rel=1e-9)
+
+
+def test_lateral_bad_input(modal):
+    bad = dataclasses.replace(BOGIE, wheel=dataclasses.replace(W, y_0=0.05))
+    mm = ModalModel(bad, HARD, v0=75.6, f_max=200.0)
+    with pytest.raises(ParameterError, match="wheel.y_0"):
+        Simulation(mm)
+
+
+# ---------------------------------------------------------------- (f) Klingel
+def test_kinematic_coupling_klingel_wavelength():
+    """(f) Free wheelsets (suspension 1e-4 of the preset's), linear creep, 20 m/s: Klingel's lambda."""
+    pri = dataclasses.replace(BOGIE.primary, kx=1e3, ky=1e3, dx=0.0, dy=0.0)
+    free = dataclasses.replace(BOGIE, primary=pri)
+    v0 = 20.0
+    mm = ModalModel(free, HARD, v0=v0, f_max=120.0, lateral=True)
+    sim = Simulation(mm, hertz="linear", creep="linear", parametric=False, unbalance=False,
+                     kinematic_coupling=True)
+    N = mm.N
+    y0 = sim.static_state()
+    e = mm.shape("bogie/y_71W")
+    y0[:N] += 1e-3 * e / np.dot(e, e)           # 1 mm lateral offset of wheelset 1's axle
+    T = klingel_wavelength(W.radius, HARD.rail_spacing, W.cone_angle) / v0
+    res = sim.run(2.6 * T, n_out=2001, method="Radau", rtol=1e-7)
+    assert res.success
+    y = 0.5 * (res.y_wheel[0] + res.y_wheel[1])
+    y = y - y.mean()
+    zc = res.t[:-1][np.sign(y[:-1]) != np.sign(y[1:])]
+    assert zc.size >= 4
+    period = 2 * np.mean(np.diff(zc[1:]))
+    lam = v0 * period
+    assert lam == pytest.approx(v0 * T, rel=0.02)
