@@ -337,7 +337,7 @@ def test_kinematic_coupling_klingel_wavelength():
     e = mm.shape("bogie/y_71W")
     y0[:N] += 1e-3 * e / np.dot(e, e)           # 1 mm lateral offset of wheelset 1's axle
     T = klingel_wavelength(W.radius, HARD.rail_spacing, W.cone_angle) / v0
-    res = sim.run(2.6 * T, n_out=2001, method="Radau", rtol=1e-7)
+    res = sim.run(2.6 * T, y0=y0, n_out=2001)
     assert res.success
     y = 0.5 * (res.y_wheel[0] + res.y_wheel[1])
     y = y - y.mean()
@@ -345,4 +345,5 @@ def test_kinematic_coupling_klingel_wavelength():
     assert zc.size >= 4
     period = 2 * np.mean(np.diff(zc[1:]))
     lam = v0 * period
+    print(f"Klingel: simulated {lam:.3f} m, formula {v0 * T:.3f} m")
     assert lam == pytest.approx(v0 * T, rel=0.02)
