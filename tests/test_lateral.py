@@ -347,3 +347,35 @@ def test_kinematic_coupling_klingel_wavelength():
     lam = v0 * period
     print(f"Klingel: simulated {lam:.3f} m, formula {v0 * T:.3f} m")
     assert lam == pytest.approx(v0 * T, rel=0.02)
+
+
+# ---------------------------------------------------------------- outputs
+def test_outputs_summary_json_plot_and_cli(tmp_path, capsys):
+    """Per-wheel lateral outputs in the result, its summary/JSON, saved files, plot and the CLI."""
+    import json
+
+    from bogietrack.cli import main
+
+    res = bt.System(BOGIE, HARD, v0=75.6).simulate(0.005, f_max=300.0, curve_radius=4000.0, cant=0.06)
+    assert res.success and res.info["lateral"] and res.info["n_lateral_bogie_modes"] == 3  # < 313 Hz
+    d = res.to_dict()["summary"]
+    for k in ("slip_x", "slip_y", "slip_spin", "Fy", "Mz", "F_flange", "dy", "y_wheel", "y_rail"):
+        assert len(d[k]["mean"]) == 4, k
+    assert d["flange"]["any"] == [False, True, False, True]
+    # the parts bound the resultant: max(parts) <= slip <= slip_x + slip_y + slip_spin
+    parts = np.array([res.slip_x, res.slip_y, res.slip_spin])
+    assert np.all(res.slip <= parts.sum(axis=0) * (1 + 1e-12))
+    assert np.all(res.slip >= np.abs(res.slip_x) * (1 - 1e-12))
+    p = res.save(tmp_path / "c.npz")
+    z = np.load(p)
+    assert z["F_flange"].shape == res.Q.shape and z["flange"].dtype == bool
+    res.save(tmp_path / "c.json")
+    assert "slip_spin" in json.loads((tmp_path / "c.json").read_text())["summary"]
+    fig = res.plot(tmp_path / "c.png")
+    assert len(fig.axes) == 6 and (tmp_path / "c.png").stat().st_size > 0
+    assert main(["simulate", "--t-end", "0.004", "--basis-fmax", "300", "--curve-radius", "-4000",
+                 "--cant", "0.06", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    s = out["summary"]
+    assert s["flange"]["any"] == [True, False, True, False]           # right curve: left wheels
+    assert all(k in s for k in ("slip_x", "slip_y", "slip_spin", "Fy"))

@@ -226,6 +226,7 @@ def _cmd_simulate(args):
     sysm = System(presets.bogie(args.bogie), presets.track(args.track), v0=args.v0)
     opts = {"parametric": not args.no_parametric, "unbalance": not args.no_unbalance,
             "hertz": args.hertz, "creep": args.creep, "cant": args.cant,
+            "lateral": not args.no_lateral, "kinematic_coupling": args.kinematic_coupling,
             "curve_radius": float("inf") if args.curve_radius is None else args.curve_radius}
     run = {"method": args.method, "rtol": args.rtol}
     res = sysm.simulate(args.t_end, f_max=args.basis_fmax, run=run, **opts)
@@ -242,17 +243,24 @@ def _cmd_simulate(args):
         print(f"{i['bogie']} on the {i['track']} track ({where}), v0 = {i['v0_m_per_s']:g} m/s "
               f"(sleeper passing {i['sleeper_frequency_hz']:.1f} Hz, unbalance "
               f"{i['unbalance_frequency_hz']:.2f} Hz), {i['n_bending_modes']} bending + "
-              f"{i['n_torsion_modes']} torsion modes, {i['rhs_evaluations']} RHS evaluations")
+              f"{i['n_torsion_modes']} torsion + {i['n_lateral_bogie_modes']} bogie lateral + "
+              f"{i['n_lateral_track_modes']} track lateral modes, {i['rhs_evaluations']} RHS evaluations")
         print(res.message)
         s = res.summary()
         if s:
             labels = ("ws1 left", "ws1 right", "ws2 left", "ws2 right")
             print("second half of the run:")
             for k, lab in enumerate(labels):
-                print(f"  {lab:9s}  Q {s['Q']['mean'][k] / 1e3:7.2f} kN +- "
-                      f"{s['Q']['amplitude_percent'][k]:5.1f} %  torque {s['torque']['mean'][k]:6.0f} +- "
-                      f"{s['torque']['amplitude'][k]:4.0f} N m"
-                      f"  slip max {s['slip']['max'][k]:.3f}")
+                line = (f"  {lab:9s}  Q {s['Q']['mean'][k] / 1e3:7.2f} kN +- "
+                        f"{s['Q']['amplitude_percent'][k]:5.1f} %  torque {s['torque']['mean'][k]:6.0f} +- "
+                        f"{s['torque']['amplitude'][k]:4.0f} N m"
+                        f"  slip mean {s['slip']['mean'][k]:.3f} max {s['slip']['max'][k]:.3f}")
+                if "Fy" in s and i.get("lateral"):
+                    line += (f" (x {s['slip_x']['mean'][k]:.3f}, y {s['slip_y']['mean'][k]:.3f}, "
+                             f"spin {s['slip_spin']['mean'][k]:.3f})  Fy "
+                             f"{(s['Fy']['mean'][k] + s['F_flange']['mean'][k]) / 1e3:6.2f} kN"
+                             f"  flange {100 * s['flange']['fraction'][k]:3.0f} %")
+                print(line)
         if args.plot:
             print(f"figure written to {args.plot}")
     if not res.success:
@@ -357,7 +365,7 @@ def _parser():
     s.add_argument("--save", metavar="FILE", help="write results (.json or .npz; one track)")
     s.set_defaults(func=_cmd_frf)
 
-    s = sub.add_parser("simulate", help="nonlinear forced vibration, modal equations (3.13), Figs. 9, 10")
+    s = sub.add_parser("simulate", help="nonlinear forced vibration, modal equations (3.13), Figs. 9-12")
     s.add_argument("--bogie", default="25ANa", help="bogie preset name or TOML file (default: 25ANa)")
     s.add_argument("--track", default="hard", help="track preset name or TOML file (default: hard)")
     s.add_argument("--v0", type=float, default=75.6, help="train speed (m/s), default 75.6 (Fig. 10)")
@@ -370,10 +378,14 @@ def _parser():
     s.add_argument("--cant", type=float, default=0.0, help="superelevation of the outer rail (m)")
     s.add_argument("--no-parametric", action="store_true", help="no sleeper-passing variation (2.2)")
     s.add_argument("--no-unbalance", action="store_true", help="no wheelset unbalances")
+    s.add_argument("--no-lateral", action="store_true",
+                   help="vertical-longitudinal-torsional model only (no lateral subsystem, spin, flange)")
+    s.add_argument("--kinematic-coupling", action="store_true",
+                   help="add the wheelset yaw and the rolling-radius difference to the creepages")
     s.add_argument("--method", default="RK45", help="solve_ivp method (default RK45)")
     s.add_argument("--rtol", type=float, default=1e-6, help="relative tolerance (default 1e-6)")
     s.add_argument("--json", action="store_true", help="print JSON (summary)")
-    s.add_argument("--plot", metavar="FILE", help="write the Fig. 9/10-style figure (last 0.1 s)")
+    s.add_argument("--plot", metavar="FILE", help="write the Fig. 9-12-style figure (last 0.1 s)")
     s.add_argument("--save", metavar="FILE", help="write results (.json summary or .npz time histories)")
     s.set_defaults(func=_cmd_simulate)
 

@@ -174,15 +174,18 @@ class SimulationResult:
                   + _LATERAL if getattr(self, k, None) is not None}
         return _save(path, self.to_dict(), arrays)
 
-    def plot(self, path=None, wheels=(1, 3), t_from=None):
-        """Fig. 9-style figure: contact force, torque, slip and wheel-centre orbit.
+    def plot(self, path=None, wheels=None, t_from=None):
+        """Fig. 9-12-style figure: contact force, torque, slip, orbit, lateral force and offset.
 
         Parameters
         ----------
         path : str or Path, optional
             Save the figure there.
-        wheels : sequence of int
-            Wheel indices (0-3; default the right wheels of both wheelsets, as the paper).
+        wheels : sequence of int, optional
+            Wheel indices (0-3).  Default: the right wheels of both wheelsets on
+            straight track (as Figs. 9, 10), all four wheels on a curve (left and
+            right, as Figs. 11, 12).  Line style per wheelset (ws1 solid, ws2
+            dashed), colour per side (left blue, right red).
         t_from : float, optional
             Plot from this time (s).
 
@@ -190,31 +193,42 @@ class SimulationResult:
         -------
         matplotlib Figure
         """
+        if wheels is None:
+            wheels = (1, 3) if self.info.get("curve_radius_m") is None else (0, 1, 2, 3)
         for k in wheels:
             if k not in (0, 1, 2, 3):
                 raise ParameterError("wheels", wheels, "indices 0-3")
+        lateral = self.Fy is not None and self.info.get("lateral", False)
         plt = _figure()
-        fig, ax = plt.subplots(2, 2, figsize=(10, 7))
+        fig, ax = plt.subplots(3 if lateral else 2, 2, figsize=(10, 10 if lateral else 7))
         m = self.window(self.t[0] if t_from is None else t_from)
         t = self.t[m]
-        styles = ("-", "--", "-.", ":")
-        for j, k in enumerate(wheels):
-            ls = styles[j % 4]
-            ax[0, 0].plot(t, self.Q[k, m] / 1e3, ls, label=WHEEL_LABELS[k])
-            ax[0, 1].plot(t, self.torque[k, m], ls, label=WHEEL_LABELS[k])
-            ax[1, 0].plot(t, self.slip[k, m], ls, label=WHEEL_LABELS[k])
-            ax[1, 1].plot(1e6 * self.w[k, m], 1e6 * self.u[k, m], ls, label=WHEEL_LABELS[k])
-        ax[0, 0].axhline(self.info.get("static_wheel_load_n", 0.0) / 1e3, color="k", lw=0.8, ls="--")
+        for k in wheels:
+            kw = {"ls": "-" if k < 2 else "--", "color": "tab:blue" if k % 2 == 0 else "tab:red",
+                  "lw": 1.0, "label": WHEEL_LABELS[k]}
+            ax[0, 0].plot(t, self.Q[k, m] / 1e3, **kw)
+            ax[0, 1].plot(t, self.torque[k, m], **kw)
+            ax[1, 0].plot(t, self.slip[k, m], **kw)
+            ax[1, 1].plot(1e6 * self.w[k, m], 1e6 * self.u[k, m], **kw)
+            if lateral:
+                ax[2, 0].plot(t, (self.Fy[k, m] + self.F_flange[k, m]) / 1e3, **kw)
+                ax[2, 1].plot(t, 1e3 * self.dy[k, m], **kw)
+        ax[0, 0].axhline(self.info.get("static_wheel_load_n", 0.0) / 1e3, color="k", lw=0.8, ls=":")
         ax[0, 0].set(xlabel="t (s)", ylabel="Q (kN)", title="vertical contact force")
         ax[0, 1].set(xlabel="t (s)", ylabel="torque (N m)", title="axle torque wheel-disk")
-        ax[1, 0].set(xlabel="t (s)", ylabel="slip / full slip", title="tangential slip")
+        ax[1, 0].set(xlabel="t (s)", ylabel="slip / full slip", title="resultant tangential slip")
         ax[1, 1].set(xlabel="w (um)", ylabel="u (um, down)", title="wheel-centre orbit")
         ax[1, 1].invert_yaxis()
+        if lateral:
+            ax[2, 0].set(xlabel="t (s)", ylabel="F_y + flange (kN)", title="lateral force on the wheel")
+            ax[2, 1].set(xlabel="t (s)", ylabel="Delta y (mm)", title="lateral wheel-rail offset")
         for a in ax.flat:
             a.grid(True, alpha=0.3)
             a.legend(fontsize=8)
+        where = "" if self.info.get("curve_radius_m") is None else \
+            f", R0 = {self.info['curve_radius_m']:g} m, cant {self.info.get('cant_m', 0):g} m"
         fig.suptitle(f"{self.info.get('bogie', '')} on the {self.info.get('track', '')} track, "
-                     f"v0 = {self.info.get('v0_m_per_s', 0):g} m/s")
+                     f"v0 = {self.info.get('v0_m_per_s', 0):g} m/s{where}")
         fig.tight_layout()
         if path is not None:
             fig.savefig(path, dpi=110, bbox_inches="tight")
