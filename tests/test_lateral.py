@@ -379,3 +379,33 @@ def test_outputs_summary_json_plot_and_cli(tmp_path, capsys):
     s = out["summary"]
     assert s["flange"]["any"] == [True, False, True, False]           # right curve: left wheels
     assert all(k in s for k in ("slip_x", "slip_y", "slip_spin", "Fy"))
+
+
+def test_dynamic_unbalance_moments_match_frequency_domain():
+    """Products of inertia I_yz, I_xy of the wheels: the rotating moments of (3.2)_7.
+
+    Moment phasors on (phi, psi) of each ring: Omega^2 (I_yz + j I_xy)(1, j) e^{j Delta}
+    (from -j Omega^2 I_y(t)); linear contact, vertical model, started on the
+    frequency-domain steady state.  The phase Theta also holds the torsion theta:
+    a second-order effect, quadratic in I (measured 6e-3 for I_yz = 0.5 kg m^2,
+    < 1e-3 for the 0.05 kg m^2 used here).
+    """
+    rings = tuple(dataclasses.replace(r, I_yz=0.05, I_xy=-0.02, eccentricity=0.0) if r.kind == "wheel"
+                  else dataclasses.replace(r, eccentricity=0.0) for r in BOGIE.wheelset.rings)
+    b = dataclasses.replace(BOGIE, wheelset=dataclasses.replace(BOGIE.wheelset, rings=rings))
+    mm = ModalModel(b, HARD, v0=75.6, f_max=400.0)
+    sim = Simulation(mm, hertz="linear", creep="linear", parametric=False, unbalance=True,
+                     lateral=False)
+    Om = mm.Omega
+    h = np.zeros(mm.N, dtype=complex)
+    for ixy, iyz, ph, _, ephi, epsi in sim._dyn:
+        h += Om ** 2 * (iyz + 1j * ixy) * np.exp(1j * ph) * (ephi + 1j * epsi)
+    R = np.linalg.solve(mm.dynamic_matrix(Om), h)
+    y0 = np.concatenate([R.real, (1j * Om * R).real])
+    res = sim.run(0.03, y0=y0, rtol=1e-9, n_out=151)
+    assert res.success and len(sim._dyn) == 4
+    ex = np.real(np.outer(sim.Eu @ R, np.exp(1j * Om * res.t)))
+    assert np.max(np.abs(ex)) > 1e-8
+    assert np.max(np.abs(res.u - ex)) < 1e-3 * np.max(np.abs(ex))
+    exw = np.real(np.outer(sim.Ew @ R, np.exp(1j * Om * res.t)))
+    assert np.max(np.abs(res.w - exw)) < 1e-3 * np.max(np.abs(exw))

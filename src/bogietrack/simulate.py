@@ -27,13 +27,23 @@ time-varying mass, damping and stiffness ((3.13): ``M_r, C_r, K_r, M_u``):
   ``M_u(Omega t)`` between ``u, w`` and ``theta`` from the kinetic energy of the
   eccentric mass.
 
+* **Dynamic unbalance** (3.2)_7: the rotating moments of the products of inertia
+  ``I_xy, I_yz`` of the rings (zero in the presets, as in Sec. 4).
+* **Lateral subsystem** (``lateral=True``, default): the lateral modes of (3.6)
+  (track (3.6)_1 and bogie (3.6)_2, :meth:`bogietrack.modal.ModalModel.with_lateral`),
+  parametric like the vertical track; the creepages of Sec. 3 at each wheel,
+  ``nu_y = Delta y'/v_0``, ``nu_0z = -delta(Delta y) zeta / r_0`` with
+  ``Delta y = y_6 - r_0 phi - y_3 - s_0 y_4``; the lateral creep force on
+  ``Delta y`` and the spin moment on the ring rotation psi (F22, F23 with the
+  nonlinear sigma of the creep law); the flange-fillet force, the integral of
+  ``k_A`` of (2.3) (:func:`bogietrack.lateral.flange_force`); optionally the
+  kinematic coupling (wheelset yaw, rolling-radius difference).
 * **Curves**: the longitudinal creepage ``zeta a / (2 R_0)`` of a rigid wheelset
-  (3.2)_5 and the quasi-static load transfer of the unbalanced lateral acceleration,
-  from the steady curving state (:meth:`Simulation.static_state`).
+  (3.2)_5, the quasi-static load transfer of the unbalanced lateral acceleration
+  and the lateral load ``F(v_0, R_0) - G_c`` of (3.3) on half the car body and the
+  frame, from the solved quasi-static curving state (:meth:`Simulation.static_state`).
 
-The lateral subsystem (3.6), the spin/lateral creep, the flange and the lateral
-curving forces are not in this model yet (docs/simulation.md).  Integration:
-:func:`scipy.integrate.solve_ivp`.
+Integration: :func:`scipy.integrate.solve_ivp`.
 """
 
 from __future__ import annotations
@@ -497,6 +507,25 @@ class Simulation:
                               mm.shape(f"{name}/u@{lab}"), mm.shape(f"{name}/w@{lab}"),
                               mm.shape(f"{name}/theta@{lab}")))
         self._unb = rings
+        # dynamic unbalances (3.2)_7: products of inertia I_xy, I_yz of the rings
+        dyn = []
+        for l, name in enumerate(("ws1", "ws2")):
+            for k, r in enumerate(bogie.wheelset.rings):
+                if r.I_xy == 0.0 and r.I_yz == 0.0 and r.I_xz == 0.0:
+                    continue
+                lab = f"n{ws.ring_nodes[k]}"
+                dyn.append((r.I_xy, r.I_yz,
+                            r.unbalance_phase + (bogie.unbalance_phase_offset if l else 0.0),
+                            mm.shape(f"{name}/theta@{lab}"), mm.shape(f"{name}/phi@{lab}"),
+                            mm.shape(f"{name}/psi@{lab}")))
+        self._dyn = dyn
+        if dyn:
+            self.D_xy = np.array([d[0] for d in dyn])
+            self.D_yz = np.array([d[1] for d in dyn])
+            self.D_ph = np.array([d[2] for d in dyn])
+            self.D_t = np.array([d[3] for d in dyn])
+            self.D_phi = np.array([d[4] for d in dyn])
+            self.D_psi = np.array([d[5] for d in dyn])
         if rings:
             self.U_me = np.array([r[0] for r in rings])
             self.U_ph = np.array([r[1] for r in rings])
@@ -651,6 +680,8 @@ class Simulation:
             P = ((self.U_me * c) @ self._UuUt - (self.U_me * s) @ self._UwUt).reshape(N, N)
             M = (self._eye if M is None else M) + P + P.T
         f += coef @ self._G
+        if self.unbalance and self._dyn:
+            f += self._dynamic_unbalance(t, r, rd)
         if self.force is not None:
             for ref, a in self.force(t).items():
                 f += float(a) * self.modal.shape(ref)
@@ -663,6 +694,24 @@ class Simulation:
         if not math.isfinite(acc.sum()):
             return self._nonfinite(t, y)
         return np.concatenate([rd, acc])
+
+    def _dynamic_unbalance(self, t, r, rd):
+        """Generalized force of the dynamic unbalances, leading term of (3.2)_7.
+
+        The moment ``d/dt[I_y(t) (Omega + theta')]`` on the ring, with
+        ``I_y = I_yz exp(j(pi/2 - Theta)) + I_xy exp(-j Theta)``, is
+        ``-j (Omega + theta')^2 I_y``: ``(Omega + theta')^2 (I_yz cos Theta - I_xy sin Theta)``
+        on the ring rotation phi (vertical plane) and
+        ``-(Omega + theta')^2 (I_yz sin Theta + I_xy cos Theta)`` on psi.  The terms
+        with ``theta''``, with the ring's own angular velocity (the ``I_xz`` term of
+        (3.2)_7 and the counterpart in (3.2)_8) are of second order and left out
+        (docs/model.md).
+        """
+        ang = self.Omega * t + self.D_t @ r + self.D_ph
+        w2 = (self.Omega + self.D_t @ rd) ** 2
+        s, c = np.sin(ang), np.cos(ang)
+        return (w2 * (self.D_yz * c - self.D_xy * s)) @ self.D_phi \
+            - (w2 * (self.D_yz * s + self.D_xy * c)) @ self.D_psi
 
     def _nonfinite(self, t, y):
         if self._nonfinite_t is None:
