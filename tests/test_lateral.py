@@ -409,3 +409,20 @@ def test_dynamic_unbalance_moments_match_frequency_domain():
     assert np.max(np.abs(res.u - ex)) < 1e-3 * np.max(np.abs(ex))
     exw = np.real(np.outer(sim.Ew @ R, np.exp(1j * Om * res.t)))
     assert np.max(np.abs(res.w - exw)) < 1e-3 * np.max(np.abs(exw))
+
+
+def test_kinematic_coupling_curving_state_mirror_and_angle_of_attack(modal):
+    """With the kinematic coupling the static curving state is mirrored too, and the leading
+    and trailing wheelsets differ (angle of attack +-b/R0); the net load is still balanced."""
+    out = []
+    for sgn in (1.0, -1.0):
+        sim = Simulation(modal, kinematic_coupling=True, curve_radius=sgn * 4000.0, cant=0.06)
+        y0 = sim.static_state()
+        out.append(sim.contact_state(0.0, y0[:sim.N], y0[sim.N:]))
+    a, b = out
+    swap = [1, 0, 3, 2]
+    for k, s in (("Q", 1), ("Fy", -1), ("dy", -1), ("eta", -1)):
+        assert np.max(np.abs(a[k] - s * b[k][swap])) < 1e-8 * np.max(np.abs(a[k])), k
+    assert abs(a["eta"][0] - a["eta"][2]) > 0.5 * BOGIE.frame.half_wheelbase / 4000.0
+    load = (BOGIE.car_body_half_mass + BOGIE.frame.mass) * (75.6 ** 2 / 4000.0 - 9.81 * 0.06 / 1.5)
+    assert abs(np.sum(a["Fy"] + a["F_flange"]) + load) < 1e-3 * BOGIE.car_body_half_mass * 9.81

@@ -99,9 +99,11 @@ class Simulation:
         flange fillet (2.3) and the lateral curving loads (3.3).  False gives the
         vertical-longitudinal-torsional model (longitudinal creepage only).
     kinematic_coupling : bool
-        Add to the paper's creepages the wheelset yaw in ``nu_y`` and the
-        rolling-radius difference ``-zeta delta Delta y / r_0`` in ``nu_x``
-        (neither is in the creepages as printed); default False (docs/model.md).
+        Add to the paper's creepages the wheelset yaw in ``nu_y`` (on curves
+        including the angle of attack ``zeta_l b / R_0`` of the wheelsets held by
+        the bogie) and the rolling-radius difference ``-zeta delta Delta y / r_0``
+        in ``nu_x`` (neither is in the creepages as printed); default False
+        (docs/model.md).
 
     Examples
     --------
@@ -288,6 +290,10 @@ class Simulation:
         zeta = np.array([-1.0, 1.0, -1.0, 1.0])          # wheel0 = left (i = 2), wheel1 = right
         straight = math.isinf(R0)
         self.xi_curve = np.zeros(4) if straight else zeta * a / (2.0 * R0)
+        # kinematic coupling: the wheelsets' angle of attack zeta_l b / R0 to the rail tangent
+        b = mm.bogie.frame.half_wheelbase
+        self.eta_curve = np.zeros(4) if straight or not self.kinematic_coupling else \
+            -np.array([b, b, -b, -b]) / R0
         g = 9.81
         a_nc = 0.0 if straight else self.v0 ** 2 / R0 - math.copysign(g * self.cant / a, R0)
         self.lateral_acceleration = a_nc                  # unbalanced, in the track plane
@@ -348,7 +354,7 @@ class Simulation:
         dyg = s_r[4:8]
         eta = np.zeros(4) if s_v is None else s_v[4:8] / self.v0
         if self.kinematic_coupling:
-            eta = eta + s_r[8:12]
+            eta = eta + s_r[8:12] + self.eta_curve
             xi = xi - self.zeta * self.cone * dyg / self.r0
         u = -self.zeta * dyg - self.dy0_p
         return xi, eta, self._spin(u), u
