@@ -56,9 +56,10 @@ def test_lateral_modes_in_the_basis(modal):
     assert y[0] == pytest.approx(1e4 / (2 * BOGIE.secondary.ky), rel=1e-12)
     assert np.allclose(y[1:], y[0], rtol=1e-12)
     # without lateral=True the vertical model is untouched
-    assert ModalModel(BOGIE, HARD, v0=75.6, f_max=300.0).n_lateral == 0
+    vert = ModalModel(BOGIE, HARD, v0=75.6, f_max=300.0)
+    assert vert.n_lateral == 0 and vert.with_lateral().n_lateral == 9 and vert.n_lateral == 0
     with pytest.raises(ParameterError, match="bogie/y_5B"):
-        ModalModel(BOGIE, HARD, v0=75.6, f_max=300.0).shape("bogie/y_5B")
+        vert.shape("bogie/y_5B")
     assert LATERAL_BOGIE_NAMES[0] == "y_5B"
 
 
@@ -317,8 +318,10 @@ def test_polach_law_forces_are_the_papers_contact_functions(modal):
 
 
 def test_lateral_bad_input(modal):
-    bad = dataclasses.replace(BOGIE, wheel=dataclasses.replace(W, y_0=0.05))
-    mm = ModalModel(bad, HARD, v0=75.6, f_max=200.0)
+    import copy
+
+    mm = copy.copy(modal)                 # same basis, a wheel profile with y_0 inside the fillet
+    mm.bogie = dataclasses.replace(BOGIE, wheel=dataclasses.replace(W, y_0=0.05))
     with pytest.raises(ParameterError, match="wheel.y_0"):
         Simulation(mm)
 
