@@ -429,3 +429,47 @@ def test_kinematic_coupling_curving_state_mirror_and_angle_of_attack(modal):
     assert abs(a["eta"][0] - a["eta"][2]) > 0.5 * BOGIE.frame.half_wheelbase / 4000.0
     load = (BOGIE.car_body_half_mass + BOGIE.frame.mass) * (75.6 ** 2 / 4000.0 - 9.81 * 0.06 / 1.5)
     assert abs(np.sum(a["Fy"] + a["F_flange"]) + load) < 1e-3 * BOGIE.car_body_half_mass * 9.81
+
+
+# ---------------------------------------------------------------- the paper's cases (slow)
+def _paper_run(v0, R=None, cant=0.0):
+    res = bt.System(BOGIE, HARD, v0=v0).simulate(0.6, curve_radius=math.inf if R is None else R,
+                                                 cant=cant)
+    assert res.success
+    return res, res.window(0.3)
+
+
+@pytest.mark.slow
+def test_paper_straight_49_slip_within_30_percent():
+    """Straight track, 49.2 m/s: resultant slip <= 0.08 with mean ~0.05 (each +-30 %); L = R."""
+    res, m = _paper_run(49.2)
+    assert np.max(res.slip[:, m]) == pytest.approx(0.08, rel=0.3)
+    assert np.mean(res.slip[:, m]) == pytest.approx(0.05, rel=0.3)
+    assert np.max(np.abs(res.slip[0] - res.slip[1])) < 1e-6
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason="docs/simulation.md: mean 0.045 (spin part 0.040), max 0.061 "
+                   "against the paper's 0.075 and 0.13")
+def test_paper_straight_75_slip_within_30_percent():
+    res, m = _paper_run(75.6)
+    assert np.mean(res.slip[:, m]) == pytest.approx(0.075, rel=0.3)
+    assert np.max(res.slip[:, m]) == pytest.approx(0.13, rel=0.3)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("v0,R,cant,torque", [(75.6, 4000.0, 0.06, 750.0), (49.2, 1800.0, 0.08, 1500.0)])
+def test_paper_curve_static_torque_within_25_percent(v0, R, cant, torque):
+    """Figs. 11, 12: static axle torque ~750 and ~1500 N m (+-25 %); outer wheels on the flange."""
+    res, m = _paper_run(v0, R, cant)
+    assert np.all(np.abs(np.mean(res.torque[:, m], axis=1)) == pytest.approx(torque, rel=0.25))
+    assert res.flange[[1, 3]][:, m].all() and not res.flange[[0, 2]][:, m].any()
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason="docs/simulation.md: the outer wheels' slip peaks ~0.25 / ~0.45 "
+                   "are not reproduced (max 0.093 / 0.122, steady flange contact)")
+@pytest.mark.parametrize("v0,R,cant,peak", [(75.6, 4000.0, 0.06, 0.25), (49.2, 1800.0, 0.08, 0.45)])
+def test_paper_curve_outer_wheel_slip_peaks(v0, R, cant, peak):
+    res, m = _paper_run(v0, R, cant)
+    assert np.max(res.slip[[1, 3]][:, m]) == pytest.approx(peak, rel=0.3)
