@@ -45,15 +45,31 @@ def test_no_module_imports_an_underscored_name_from_another():
     assert not bad, "\n".join(bad)
 
 
+def _own_private_names(tree):
+    """Private attributes and methods a module defines itself (``self._x = ...``, ``def _x``)."""
+    own = set()
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.FunctionDef, ast.ClassDef)) and node.name.startswith("_"):
+            own.add(node.name)
+        if isinstance(node, ast.Attribute) and isinstance(node.ctx, ast.Store) \
+                and isinstance(node.value, ast.Name) and node.value.id in ("self", "cls"):
+            own.add(node.attr)
+    return own
+
+
 def test_no_private_attribute_read_across_modules():
-    """``obj._name`` only on ``self``/``cls`` (or the module's own objects), never on another module's object."""
+    """``obj._name`` only for private attributes the reading module defines itself (its own
+    classes' state), never for another module's."""
     bad = []
     for p in list((ROOT / "src").rglob("*.py")) + list((ROOT / "tests").rglob("*.py")):
         tree = ast.parse(p.read_text())
+        own = _own_private_names(tree)
         for node in ast.walk(tree):
             if isinstance(node, ast.Attribute) and node.attr.startswith("_") and not node.attr.startswith("__"):
                 base = node.value
-                if isinstance(base, ast.Name) and base.id in ("self", "cls", "other"):
+                if isinstance(base, ast.Name) and base.id in ("self", "cls"):
+                    continue
+                if node.attr in own:
                     continue
                 bad.append(f"{p.relative_to(ROOT)}:{node.lineno} reads .{node.attr}")
     assert not bad, "\n".join(bad)

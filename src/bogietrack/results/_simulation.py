@@ -13,6 +13,8 @@ from ._io import Result
 
 __all__ = ["SimulationResult"]
 
+_LATERAL = ("slip_x", "slip_y", "slip_spin", "Fy", "Mz", "F_flange", "flange", "dy", "y_wheel",
+            "y_rail")
 
 
 @dataclass
@@ -29,13 +31,30 @@ class SimulationResult(Result):
     Fx : numpy.ndarray (4, nt)
         Longitudinal creep forces (N).
     slip : numpy.ndarray (4, nt)
-        Tangential slip relative to full slip (= 1), ``|F_lin| / (3 mu Q)``.
+        Resultant tangential slip relative to full slip (= 1), ``|F_lin| / (3 mu Q)``
+        with ``F_lin`` Kalker's linear force of all three creepages.
     torque : numpy.ndarray (4, nt)
         Axle torque (N m) between each wheel and the adjacent brake disk, same order.
     u, w : numpy.ndarray (4, nt)
         Vertical (down) and longitudinal dynamic displacements of the wheel centres (m).
     r : numpy.ndarray (N, nt)
         Modal coordinates (velocities are not kept).
+    slip_x, slip_y, slip_spin : numpy.ndarray (4, nt)
+        Parts of ``slip``: longitudinal ``|F_lin,x|``, lateral ``|F_lin,y(nu_y)|`` and
+        spin ``|F_lin,y(nu_0z)|`` over ``3 mu Q``.
+    Fy : numpy.ndarray (4, nt)
+        Lateral creep force on the wheel (N, along +y, spin part included).
+    Mz : numpy.ndarray (4, nt)
+        Spin moment on the wheel (N m), imaginary part of (3.2)_7.
+    F_flange : numpy.ndarray (4, nt)
+        Elastic flange-fillet force of (2.3) on the wheel (N, along +y).
+    flange : numpy.ndarray (4, nt) of bool
+        Contact in the flange fillet.
+    dy : numpy.ndarray (4, nt)
+        ``Delta y`` of Sec. 3 (wheel minus rail, m).
+    y_wheel, y_rail : numpy.ndarray (4, nt)
+        Lateral dynamic displacements of the wheel ring ``y_6`` and of the rail
+        head ``y_3 + s_0 y_4`` (m).
     success : bool
         False if the integration stopped early.
     message : str
@@ -57,21 +76,38 @@ class SimulationResult(Result):
     success: bool
     message: str
     info: dict = field(default_factory=dict)
+    slip_x: np.ndarray = None
+    slip_y: np.ndarray = None
+    slip_spin: np.ndarray = None
+    Fy: np.ndarray = None
+    Mz: np.ndarray = None
+    F_flange: np.ndarray = None
+    flange: np.ndarray = None
+    dy: np.ndarray = None
+    y_wheel: np.ndarray = None
+    y_rail: np.ndarray = None
     meta: dict = field(default_factory=dict)
 
     kind = "simulation"
-    panels = (2, 2, (10.0, 7.0))
+
+    @property
+    def panels(self):
+        """Subplot grid and size: 3 x 2 with the lateral panels, 2 x 2 without."""
+        lateral = self.Fy is not None and self.info.get("lateral", False)
+        return (3, 2, (10.0, 10.0)) if lateral else (2, 2, (10.0, 7.0))
 
     @classmethod
     def from_solution(cls, sim, t, y, success, message, nfev):
         """Build from a :class:`bogietrack.analysis.Simulation` and solver arrays."""
         N = sim.N
         r, rd = y[:N], y[N:]
-        Q = np.empty((4, t.size))
-        Fx, slip = np.empty_like(Q), np.empty_like(Q)
+        names = ("Q", "Fx", "slip") + _LATERAL
+        out = {k: np.empty((4, t.size)) for k in names}
         for k, tk in enumerate(t):
             cs = sim.contact_state(tk, r[:, k], rd[:, k])
-            Q[:, k], Fx[:, k], slip[:, k] = cs["Q"], cs["Fx"], cs["slip"]
+            for name in names:
+                out[name][:, k] = cs[name]
+        out["flange"] = out["flange"].astype(bool)
         mm = sim.modal
         info = {"track": mm.track.name, "bogie": mm.bogie.name, "v0_m_per_s": mm.v0,
                 "Omega_rad_per_s": mm.Omega, "sleeper_frequency_hz": mm.v0 / mm.track.sleeper_spacing,
@@ -80,9 +116,14 @@ class SimulationResult(Result):
                 "basis_f_max_hz": mm.basis_f_max, "hertz": sim.hertz, "creep": sim.creep,
                 "parametric": sim.parametric, "unbalance": sim.unbalance, "rhs_evaluations": int(nfev),
                 "curve_radius_m": None if np.isinf(sim.curve_radius) else sim.curve_radius,
-                "cant_m": sim.cant, "unbalanced_lateral_acceleration_m_per_s2": sim.lateral_acceleration}
-        return cls(t, Q, Fx, slip, sim.Etorque @ r, sim.Eu @ r, sim.Ew @ r, r, bool(success),
-                   str(message), info)
+                "cant_m": sim.cant, "unbalanced_lateral_acceleration_m_per_s2": sim.lateral_acceleration,
+                "lateral": sim.lateral, "kinematic_coupling": sim.kinematic_coupling,
+                "n_lateral_track_modes": mm.n_lateral_track, "n_lateral_bogie_modes": mm.n_lateral_bogie,
+                "lateral_curving_load_n": sim.lateral_force,
+                "car_body_lateral_position_m": sim.car_body_lateral_position}
+        return cls(t, out["Q"], out["Fx"], out["slip"], sim.Etorque @ r, sim.Eu @ r, sim.Ew @ r, r,
+                   bool(success), str(message), info,
+                   **{k: out[k] for k in _LATERAL})
 
     def window(self, t_from):
         """Index mask of the times ``t >= t_from`` (e.g. after the start transient)."""
@@ -108,8 +149,13 @@ class SimulationResult(Result):
         t0 = self.t[0] + 0.5 * (self.t[-1] - self.t[0]) if t_from is None else t_from
         m = self.window(t0)
         out = {}
-        for name in ("Q", "torque", "slip", "u", "w", "Fx"):
+        for name in ("Q", "torque", "slip", "u", "w", "Fx") + _LATERAL:
+            if getattr(self, name, None) is None:
+                continue
             x = getattr(self, name)[:, m]
+            if name == "flange":
+                out[name] = {"any": x.any(axis=1).tolist(), "fraction": x.mean(axis=1)}
+                continue
             amp = 0.5 * (x.max(axis=1) - x.min(axis=1))
             mean = x.mean(axis=1)
             d = {"mean": mean, "amplitude": amp, "max": x.max(axis=1), "min": x.min(axis=1),
@@ -125,37 +171,51 @@ class SimulationResult(Result):
                 "wheels": list(WHEELS), "summary": self.summary()}
 
     def _arrays(self):
-        return {k: getattr(self, k) for k in ("t", "Q", "Fx", "slip", "torque", "u", "w", "r")}
+        return {k: getattr(self, k) for k in ("t", "Q", "Fx", "slip", "torque", "u", "w", "r") + _LATERAL
+                if getattr(self, k, None) is not None}
 
-    def _draw(self, fig, ax, wheels=(1, 3), t_from=None):
-        """Fig. 9-style figure: contact force, torque, slip and wheel-centre orbit.
+    def _draw(self, fig, ax, wheels=None, t_from=None):
+        """Fig. 9-12-style figure: contact force, torque, slip, orbit, lateral force and offset.
 
-        ``wheels``: wheel indices 0-3 (default the right wheels of both wheelsets,
-        as the paper); ``t_from``: plot from this time (s).
+        ``wheels``: wheel indices (0-3); default the right wheels of both wheelsets
+        on straight track (as Figs. 9, 10), all four wheels on a curve (left and
+        right, as Figs. 11, 12).  Line style per wheelset (ws1 solid, ws2 dashed),
+        colour per side (left blue, right red).  ``t_from``: plot from this time (s).
         """
+        if wheels is None:
+            wheels = (1, 3) if self.info.get("curve_radius_m") is None else (0, 1, 2, 3)
         for k in wheels:
             if k not in (0, 1, 2, 3):
                 raise ParameterError("wheels", wheels, "indices 0-3")
+        lateral = self.Fy is not None and self.info.get("lateral", False)
         m = self.window(self.t[0] if t_from is None else t_from)
         t = self.t[m]
-        styles = ("-", "--", "-.", ":")
-        for j, k in enumerate(wheels):
-            ls = styles[j % 4]
-            ax[0, 0].plot(t, self.Q[k, m] / 1e3, ls, label=WHEELS[k])
-            ax[0, 1].plot(t, self.torque[k, m], ls, label=WHEELS[k])
-            ax[1, 0].plot(t, self.slip[k, m], ls, label=WHEELS[k])
-            ax[1, 1].plot(1e6 * self.w[k, m], 1e6 * self.u[k, m], ls, label=WHEELS[k])
-        ax[0, 0].axhline(self.info.get("static_wheel_load_n", 0.0) / 1e3, color="k", lw=0.8, ls="--")
+        for k in wheels:
+            kw = {"ls": "-" if k < 2 else "--", "color": "tab:blue" if k % 2 == 0 else "tab:red",
+                  "lw": 1.0, "label": WHEELS[k]}
+            ax[0, 0].plot(t, self.Q[k, m] / 1e3, **kw)
+            ax[0, 1].plot(t, self.torque[k, m], **kw)
+            ax[1, 0].plot(t, self.slip[k, m], **kw)
+            ax[1, 1].plot(1e6 * self.w[k, m], 1e6 * self.u[k, m], **kw)
+            if lateral:
+                ax[2, 0].plot(t, (self.Fy[k, m] + self.F_flange[k, m]) / 1e3, **kw)
+                ax[2, 1].plot(t, 1e3 * self.dy[k, m], **kw)
+        ax[0, 0].axhline(self.info.get("static_wheel_load_n", 0.0) / 1e3, color="k", lw=0.8, ls=":")
         ax[0, 0].set(xlabel="t (s)", ylabel="Q (kN)", title="vertical contact force")
         ax[0, 1].set(xlabel="t (s)", ylabel="torque (N m)", title="axle torque wheel-disk")
-        ax[1, 0].set(xlabel="t (s)", ylabel="slip / full slip", title="tangential slip")
+        ax[1, 0].set(xlabel="t (s)", ylabel="slip / full slip", title="resultant tangential slip")
         ax[1, 1].set(xlabel="w (um)", ylabel="u (um, down)", title="wheel-centre orbit")
         ax[1, 1].invert_yaxis()
+        if lateral:
+            ax[2, 0].set(xlabel="t (s)", ylabel="F_y + flange (kN)", title="lateral force on the wheel")
+            ax[2, 1].set(xlabel="t (s)", ylabel="Delta y (mm)", title="lateral wheel-rail offset")
         for a in ax.flat:
             a.grid(True, alpha=0.3)
             a.legend(fontsize=8)
+        where = "" if self.info.get("curve_radius_m") is None else \
+            f", R0 = {self.info['curve_radius_m']:g} m, cant {self.info.get('cant_m', 0):g} m"
         fig.suptitle(f"{self.info.get('bogie', '')} on the {self.info.get('track', '')} track, "
-                     f"v0 = {self.info.get('v0_m_per_s', 0):g} m/s")
+                     f"v0 = {self.info.get('v0_m_per_s', 0):g} m/s{where}")
         fig.tight_layout()
 
 
