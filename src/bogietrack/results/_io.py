@@ -35,11 +35,13 @@ import numpy as np
 
 from .._files import atomic_write
 from .._validation import ParameterError
+from ._export import SUFFIXES as EXPORT_SUFFIXES, read_export, write_export
 
 __all__ = ["Result", "load", "jsonable", "FORMAT", "check_figure_path", "save_figure"]
 
 #: Identifier and version of the file format written by :meth:`Result.save`.
 FORMAT = {"name": "bogietrack-result", "version": 1}
+_SUFFIXES = (".json", ".npz") + EXPORT_SUFFIXES
 
 _KINDS: dict = {}
 
@@ -160,7 +162,7 @@ def _header(result):
 
 
 def load(path):
-    """Read a result written by ``save()`` back (``.npz`` or ``.json``).
+    """Read a result written by ``save()`` back (``.npz``, ``.mat``, ``.nc``, ``.json``, ``.csv``).
 
     Parameters
     ----------
@@ -170,8 +172,9 @@ def load(path):
     Returns
     -------
     Result
-        The same kind of object: from ``.npz`` with every array equal to the last
-        bit, from ``.json`` with the summary only (``to_dict()`` equal).
+        The same kind of object: from ``.npz``, ``.mat`` and ``.nc`` with every
+        array equal to the last bit, from ``.json`` and ``.csv`` with the summary
+        only (``to_dict()`` equal).
 
     Raises
     ------
@@ -182,10 +185,12 @@ def load(path):
     p = Path(path)
     if not p.is_file():
         raise ParameterError("path", str(path), "no such file")
-    if p.suffix not in (".json", ".npz"):
-        raise ParameterError("path", str(path), "must end in .json or .npz")
+    if p.suffix not in (".json", ".npz") + EXPORT_SUFFIXES:
+        raise ParameterError("path", str(path), f"must end in {', '.join(_SUFFIXES)}")
     try:
-        if p.suffix == ".json":
+        if p.suffix in EXPORT_SUFFIXES:
+            doc, arrays = read_export(p)
+        elif p.suffix == ".json":
             summary = json.loads(p.read_text())
             doc = summary.pop("bogietrack", None) if isinstance(summary, dict) else None
             if isinstance(doc, dict):
@@ -195,7 +200,8 @@ def load(path):
             with np.load(p, allow_pickle=False) as z:
                 arrays = {k: z[k] for k in z.files}
             doc = json.loads(str(arrays.pop("__bogietrack__")))
-    except (ValueError, KeyError, OSError, UnicodeDecodeError, EOFError, zipfile.BadZipFile) as exc:
+    except (ValueError, KeyError, OSError, UnicodeDecodeError, EOFError, zipfile.BadZipFile,
+            NotImplementedError, TypeError) as exc:
         raise ParameterError("path", str(path), f"not a readable bogietrack result ({type(exc).__name__})") \
             from None
     if not isinstance(doc, dict) or doc.get("format", {}).get("name") != FORMAT["name"]:
@@ -213,6 +219,8 @@ def load(path):
         object.__setattr__(obj, "meta", doc.get("meta", {}))
         object.__setattr__(obj, "_loaded_summary", doc["summary"])
         return obj
+    if "state" not in doc:
+        raise ParameterError("path", str(path), "holds no result state")
     state = _decode(doc["state"], arrays)
     return state
 
@@ -267,15 +275,17 @@ class Result:
         ----------
         path : str or path-like
             ``.json``: summary, version, parameters and settings; ``.npz``: the
-            same plus every array, bit for bit.
+            same plus every array, bit for bit; ``.mat`` (MATLAB) and ``.nc``
+            (netCDF, needs xarray) the same with units; ``.csv`` one table per
+            file with units in the header (see :mod:`bogietrack.results`).
 
         Returns
         -------
         pathlib.Path
         """
         p = Path(path)
-        if p.suffix not in (".json", ".npz"):
-            raise ParameterError("path", str(path), "must end in .json or .npz")
+        if p.suffix not in (".json", ".npz") + EXPORT_SUFFIXES:
+            raise ParameterError("path", str(path), f"must end in {', '.join(_SUFFIXES)}")
         doc = _header(self)
         if p.suffix == ".json":
             # the summary's keys at the top, the file's own description under "bogietrack"
@@ -285,7 +295,10 @@ class Result:
         if self.summary_only:
             raise ParameterError("path", str(path), "a result read from .json holds no arrays; save it as .json")
         arrays = dict(self._arrays())
+        plain = list(arrays)
         doc["state"] = _encode(self, arrays, "r")
+        if p.suffix in EXPORT_SUFFIXES:
+            return write_export(p, self.kind, doc, arrays, plain)
         buf = io.BytesIO()
         np.savez(buf, __bogietrack__=np.array(json.dumps(doc, allow_nan=False)), **arrays)
         return atomic_write(p, lambda fh: fh.write(buf.getvalue()))
