@@ -14,7 +14,8 @@ from . import presets
 from ._validation import ParameterError
 from ._system import System
 from .results._io import load
+from ._rerun import rerun, same_result
 
 __version__ = "0.1.0"
 
-__all__ = ["ParameterError", "System", "load", "presets", "__version__"]
+__all__ = ["ParameterError", "System", "load", "rerun", "same_result", "presets", "__version__"]

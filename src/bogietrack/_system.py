@@ -343,9 +343,21 @@ class System:
         if run is not None and not isinstance(run, dict):
             raise ParameterError("run", run, "a dict of run options (method, rtol, n_out, max_step)")
         res = self.simulation(basis_f_max=basis_f_max, **options).run(t_end, **(run or {}))
-        opts = {k: (v if isinstance(v, (int, float, str, bool, type(None))) else repr(v))
+        # a described input (e.g. bogietrack.analysis.RoughnessInput) is recorded by its
+        # description, so that bogietrack.rerun can rebuild it
+        opts = {k: (v if isinstance(v, (int, float, str, bool, type(None))) else
+                    v.to_dict() if callable(getattr(v, "to_dict", None)) else repr(v))
                 for k, v in options.items()}
         res.meta = self.meta(analysis="simulation", t_end_s=float(t_end), basis_f_max_hz=float(basis_f_max),
-                             run=dict(run or {}), options=opts)
+                             run=dict(run or {}), options=opts, run_defaults=_run_defaults())
         return res
 
+
+def _run_defaults():
+    """The defaults of ``Simulation.run`` that a run without them used (for the record)."""
+    import inspect
+
+    from .analysis import Simulation
+
+    return {k: p.default for k, p in inspect.signature(Simulation.run).parameters.items()
+            if p.kind is p.KEYWORD_ONLY and isinstance(p.default, (int, float, str, type(None)))}

@@ -281,6 +281,40 @@ def _cmd_identify_bogie(args):
     if args.table:
         print(f"wrote {args.table}")
 
+def _cmd_rerun(args):
+    from . import load, rerun, same_result
+
+    old = load(args.file)
+    new = rerun(old)
+    diff = same_result(old, new)
+    if args.save:
+        new.save(args.save)
+    what = "every array to the last bit" if not old.summary_only else "the summary (the file holds no arrays)"
+    if args.json:
+        _print_json({"file": str(args.file), "analysis": old.meta["settings"]["analysis"],
+                     "identical": not diff, "compared": what, "differences": diff,
+                     "saved": args.save})
+    else:
+        print(f"re-ran the {old.meta['settings']['analysis']} analysis of {args.file} "
+              f"(written by bogietrack {old.meta.get('bogietrack_version')})")
+        print(f"identical to the file ({what}): {'yes' if not diff else 'no'}")
+        for d in diff[:20]:
+            print(f"  differs: {d}")
+        if args.save:
+            print(f"wrote {args.save}")
+    if diff:
+        raise SystemExit(1)
+
+
+def _add_tool_commands(sub):
+    """Parser entries of the commands for studies: rerun, sweep, run, config, paper."""
+    s = sub.add_parser("rerun", help="re-run the analysis that wrote a result file, from the file alone")
+    s.add_argument("file", help="a result file (.npz, .mat, .nc, .json, .csv)")
+    s.add_argument("--save", metavar="FILE", help="write the new result (format from the suffix)")
+    s.add_argument("--json", action="store_true", help="print JSON")
+    s.set_defaults(func=_cmd_rerun)
+
+
 def build_parser():
     """The ``bogietrack`` argument parser with every command and option.
 
@@ -400,6 +434,7 @@ def build_parser():
     s.add_argument("--dry-run", action="store_true", help="do not rewrite the preset")
     s.add_argument("--json", action="store_true", help="print JSON")
     s.set_defaults(func=_cmd_identify_bogie)
+    _add_tool_commands(sub)
     return p
 
 

@@ -8,5 +8,9 @@ from ._natural_modes import modes_result
 from ._modal_equations import ModalModel, creep_damping_coefficient, discrete_damping
 from ._frf import frf
 from ._simulation import Simulation
+from ._excitation import (ISO3095_LIMIT_DB, Corrugation, RandomRoughness, RoughnessInput, WheelPolygon,
+                          roughness_input, third_octave_psd)
 
-__all__ = ['track_result', 'DEFAULT_FREQS', 'modes_result', 'ModalModel', 'creep_damping_coefficient', 'discrete_damping', 'frf', 'Simulation']
+__all__ = ['track_result', 'DEFAULT_FREQS', 'modes_result', 'ModalModel', 'creep_damping_coefficient', 'discrete_damping', 'frf', 'Simulation',
+           'ISO3095_LIMIT_DB', 'Corrugation', 'RandomRoughness', 'RoughnessInput', 'WheelPolygon',
+           'roughness_input', 'third_octave_psd']
