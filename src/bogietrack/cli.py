@@ -306,6 +306,135 @@ def _cmd_rerun(args):
         raise SystemExit(1)
 
 
+class _Progress:
+    """Progress lines on stderr: on a terminal unless ``--quiet``; ``-v`` also off a terminal."""
+
+    def __init__(self, args):
+        self.verbose = getattr(args, "verbose", 0)
+        self.on = not getattr(args, "quiet", False) and (sys.stderr.isatty() or self.verbose > 0)
+
+    def __call__(self, event):
+        if not self.on:
+            return
+        n, tot = event["done"], event["total"]
+        el = event["elapsed_s"]
+        eta = "" if event["skipped"] or n == tot else f", ~{el / max(n, 1) * (tot - n):.0f} s left"
+        tag = "skipped (done before)" if event["skipped"] else "done"
+        line = f"[{n}/{tot}] {event['key']} {tag}  {el:.0f} s{eta}"
+        if self.verbose and event.get("row"):
+            r = event["row"]
+            line += (f"\n        Q {r['Q_min'] / 1e3:.2f}-{r['Q_max'] / 1e3:.2f} kN, torque max "
+                     f"{r['torque_max']:.0f} N m, slip max {r['slip_max']:.3f}")
+        print(line, file=sys.stderr, flush=True)
+
+
+def _grid(text, name):
+    """``A:B:N`` (N values from A to B) or comma/space separated numbers."""
+    import numpy as np
+
+    out = []
+    for part in text:
+        for tok in str(part).replace(",", " ").split():
+            if ":" in tok:
+                try:
+                    a, b, n = tok.split(":")
+                    out += np.linspace(float(a), float(b), int(n)).tolist()
+                except ValueError:
+                    raise _ParameterError(name, tok, "START:STOP:COUNT, e.g. 30:90:13") from None
+            else:
+                try:
+                    out.append(float(tok))
+                except ValueError:
+                    raise _ParameterError(name, tok, "a number, or START:STOP:COUNT") from None
+    return out
+
+
+def _excitations_from_args(args):
+    """Excitation descriptions from --corrugation, --polygon, --roughness."""
+    from .analysis import Corrugation, RandomRoughness, WheelPolygon
+
+    exc = []
+
+    def nums(spec, name, n_num, usage):
+        parts = [p.strip() for p in spec.split(",")]
+        try:
+            vals = [float(p) for p in parts[:n_num]]
+        except ValueError:
+            raise _ParameterError(name, spec, usage) from None
+        if len(vals) < 2:
+            raise _ParameterError(name, spec, usage)
+        return vals, parts[n_num:]
+
+    for spec in args.corrugation or []:
+        (lam, amp), rest = nums(spec, "--corrugation", 2, "WAVELENGTH_M,AMPLITUDE_M[,left|right|both]")
+        exc.append(Corrugation(lam, amp, *rest[:1]).to_dict())
+    for spec in args.polygon or []:
+        parts = [p.strip() for p in spec.split(",")]
+        try:
+            order, amp = int(parts[0]), float(parts[1])
+            phase = float(parts[2]) if len(parts) > 2 and parts[2] else 0.0
+        except (ValueError, IndexError):
+            raise _ParameterError("--polygon", spec, "ORDER,AMPLITUDE_M[,PHASE_RAD[,WHEEL|all]]") from None
+        exc.append(WheelPolygon(order, amp, phase, *parts[3:4]).to_dict())
+    for spec in args.roughness or []:
+        parts = [p.strip() for p in spec.split(",")]
+        sp = parts[0]
+        if sp.lower().endswith(".csv"):
+            import numpy as np
+
+            try:
+                tab = np.loadtxt(sp, delimiter=",", comments="#", ndmin=2)
+            except (OSError, ValueError) as exc_:
+                raise _ParameterError("--roughness", sp, f"a CSV of wavelength_m,level_db rows ({exc_})") from None
+            sp = {"wavelength_m": tab[:, 0].tolist(), "level_db": tab[:, 1].tolist()}
+        try:
+            seed = int(parts[1]) if len(parts) > 1 and parts[1] else 0
+            lmin = float(parts[2]) if len(parts) > 2 and parts[2] else None
+            lmax = float(parts[3]) if len(parts) > 3 and parts[3] else None
+        except ValueError:
+            raise _ParameterError("--roughness", spec, "SPECTRUM[,SEED[,WAVELENGTH_MIN[,WAVELENGTH_MAX]]]") from None
+        exc.append(RandomRoughness(sp, seed=seed, wavelength_min=lmin, wavelength_max=lmax).to_dict())
+    return exc
+
+
+def _cmd_sweep(args):
+    import math
+
+    from .studies import run_sweep
+
+    radii = [math.inf] if not args.curve_radius else [
+        math.inf if str(r).lower() in ("inf", "straight") else float(r) for r in args.curve_radius]
+    opts = {"parametric": not args.no_parametric, "unbalance": not args.no_unbalance,
+            "hertz": args.hertz, "creep": args.creep}
+    res = run_sweep(args.out, _grid(args.v0, "--v0"), track=args.track, curve_radius=radii,
+                    cant=_grid(args.cant, "--cant"), amplitude=_grid(args.amplitude, "--amplitude"),
+                    bogie=args.bogie, excitations=_excitations_from_args(args), t_end=args.t_end,
+                    t_from=args.t_from, basis_f_max=args.basis_fmax,
+                    run={"method": args.method, "rtol": args.rtol}, options=opts,
+                    workers=args.workers, scheduler=args.scheduler, progress=_Progress(args))
+    out = Path(args.out)
+    plots = []
+    if not args.no_plot:
+        for trk in sorted({c["track"] for c in res.cases}):
+            name = Path(trk).stem if trk.endswith(".toml") else trk
+            p = out / f"resonance_map_{name}.png"
+            res.plot(p, track=trk)
+            plots.append(str(p))
+    if args.json:
+        _print_json({"out": str(out), "cases": res.cases, "plots": plots})
+        return
+    print(res.text_table())
+    print(f"wrote {out / 'summary.csv'}, {out / 'sweep.npz'} and {len(res.cases)} case files in {out / 'cases'}")
+    for p in plots:
+        print(f"resonance map written to {p}")
+
+
+def _add_progress_flags(s):
+    s.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
+    s.add_argument("-v", "--verbose", action="count", default=0,
+                   help="more detail (also when stderr is not a terminal)")
+
+
 def _add_tool_commands(sub):
     """Parser entries of the commands for studies: rerun, sweep, run, config, paper."""
     s = sub.add_parser("rerun", help="re-run the analysis that wrote a result file, from the file alone")
@@ -313,6 +442,40 @@ def _add_tool_commands(sub):
     s.add_argument("--save", metavar="FILE", help="write the new result (format from the suffix)")
     s.add_argument("--json", action="store_true", help="print JSON")
     s.set_defaults(func=_cmd_rerun)
+
+    s = sub.add_parser("sweep", help="simulate over a grid of speed, track, curve, cant and excitation "
+                       "amplitude (in parallel or on a Dask cluster, resumable), with the resonance map")
+    s.add_argument("--out", required=True, metavar="DIR", help="output directory (a rerun resumes it)")
+    s.add_argument("--v0", nargs="+", default=["30:90:13"],
+                   help="speeds (m/s): numbers or START:STOP:COUNT (default 30:90:13)")
+    s.add_argument("--track", nargs="+", default=["hard"], help="track preset(s) or TOML file(s)")
+    s.add_argument("--bogie", default="25ANa", help="bogie preset name or TOML file (default: 25ANa)")
+    s.add_argument("--curve-radius", nargs="+", help="curve radii (m) or inf (default: straight)")
+    s.add_argument("--cant", nargs="+", default=["0"], help="cant values (m), default 0")
+    s.add_argument("--amplitude", nargs="+", default=["1"],
+                   help="factors on the excitation amplitudes (default 1)")
+    s.add_argument("--corrugation", action="append", metavar="WAVELENGTH,AMPLITUDE[,RAIL]",
+                   help="rail corrugation (m, m; rail left|right|both), repeatable")
+    s.add_argument("--polygon", action="append", metavar="ORDER,AMPLITUDE[,PHASE[,WHEEL]]",
+                   help="polygonal wheel (order, m, rad, ws1/right or all), repeatable")
+    s.add_argument("--roughness", action="append", metavar="SPECTRUM[,SEED[,LMIN[,LMAX]]]",
+                   help="random roughness: iso3095 or a CSV of wavelength_m,level_db; seed; wavelength band (m)")
+    s.add_argument("--t-end", type=float, default=0.3, help="simulated time per case (s), default 0.3")
+    s.add_argument("--t-from", type=float, default=None, help="start of the evaluated window (s), default t_end/2")
+    s.add_argument("--basis-fmax", type=float, default=defaults.BASIS_F_MAX,
+                   help=f"upper end of the modal basis (Hz), default {defaults.BASIS_F_MAX:g}")
+    s.add_argument("--hertz", default="nonlinear", choices=("nonlinear", "linear"))
+    s.add_argument("--creep", default="nonlinear", choices=("nonlinear", "linear", "none"))
+    s.add_argument("--no-parametric", action="store_true", help="no sleeper-passing variation (2.2)")
+    s.add_argument("--no-unbalance", action="store_true", help="no wheelset unbalances")
+    s.add_argument("--method", default="RK45", help="solve_ivp method (default RK45)")
+    s.add_argument("--rtol", type=float, default=1e-6, help="relative tolerance (default 1e-6)")
+    s.add_argument("--workers", type=int, default=1, help="worker processes on this machine (default 1)")
+    s.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="run the cases on this Dask scheduler")
+    s.add_argument("--no-plot", action="store_true", help="no resonance map")
+    s.add_argument("--json", action="store_true", help="print JSON")
+    _add_progress_flags(s)
+    s.set_defaults(func=_cmd_sweep)
 
 
 def build_parser():

@@ -10,7 +10,9 @@ from ._frf import FRFResult
 from ._simulation import SimulationResult
 from ._wheelset import WheelsetModesResult
 from ._export import array_unit, read_csv
+from ._sweep import SWEEP_COLUMNS, SweepResult
 
 __all__ = ["FORMAT", "Result", "check_figure_path", "jsonable", "save_figure", "TrackResult",
            "TracksComparison", "ModesResult", "plot_bending_modes", "plot_campbell",
-           "plot_torsion_modes", "FRFResult", "SimulationResult", "WheelsetModesResult", "array_unit", "read_csv"]
+           "plot_torsion_modes", "FRFResult", "SimulationResult", "WheelsetModesResult", "array_unit", "read_csv",
+           "SWEEP_COLUMNS", "SweepResult"]

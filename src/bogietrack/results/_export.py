@@ -65,6 +65,12 @@ def array_unit(kind, name):
     str
         The unit (``"1"`` for dimensionless, ``""`` if unknown).
     """
+    if kind == "sweep" and name.startswith("case_"):
+        from ._sweep import SWEEP_COLUMNS
+
+        return {c: u for c, u, _ in SWEEP_COLUMNS}.get(name[5:], "")
+    if kind == "sweep" and name == "cfr":
+        return "N/m"
     for k, n, u in _UNITS:
         if re.fullmatch(k, kind) and re.fullmatch(n, name):
             return u
@@ -80,6 +86,8 @@ def _index_names(kind, arrays):
         cand = ["freqs"]
     elif kind == "modes":
         cand = ["y", "y_torsion"]
+    elif kind == "sweep":
+        cand = ["case_v0", "freqs"]
     else:
         cand = [k for k in arrays if k == "freqs_hz" or k.endswith("_freqs_hz")]
     return [k for k in cand if k in arrays and np.ndim(arrays[k]) == 1]
@@ -101,7 +109,7 @@ def _tables(kind, arrays):
         n = num[ix].size
         table_name = ix if ix.endswith("freqs_hz") and ix != "freqs_hz" else {
             "t": "histories", "freqs": "frequency", "freqs_hz": "frequency", "y": "shapes",
-            "y_torsion": "torsion_shapes"}.get(ix, ix)
+            "y_torsion": "torsion_shapes", "case_v0": "cases"}.get(ix, ix)
         if table_name.endswith("_freqs_hz"):
             table_name = table_name[:-len("_freqs_hz")]
         cols = [(ix, ix, array_unit(kind, ix), num[ix])]
