@@ -429,6 +429,29 @@ def _cmd_sweep(args):
         print(f"resonance map written to {p}")
 
 
+def _cmd_paper(args):
+    import time
+
+    from .studies import paper_report
+
+    level = args.level or ("quick" if args.quick else "full")
+    t0 = time.monotonic()
+    rep = paper_report(args.out, level=level, progress=_Progress(args))
+    if args.json:
+        _print_json({"report": str(rep["report"]), "level": level, "elapsed_s": time.monotonic() - t0,
+                     "figures": {n: {"title": f["title"], "rows": f["rows"], "files": f["files"]}
+                                 for n, f in rep["figures"].items()}})
+        return
+    for n, f in rep["figures"].items():
+        print(f["title"])
+        for r in f["rows"]:
+            if r["paper"] is not None:
+                m = r["model"]
+                ms = f"{m:.4g}" if isinstance(m, float) else str(m)
+                print(f"  {r['quantity']:<58} paper {r['paper']!s:>10}  model {ms:>10} {r['unit']:<4} {r['difference']}")
+    print(f"wrote {rep['report']} ({level}, {time.monotonic() - t0:.0f} s)")
+
+
 def _add_progress_flags(s):
     s.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
     s.add_argument("-v", "--verbose", action="count", default=0,
@@ -476,6 +499,16 @@ def _add_tool_commands(sub):
     s.add_argument("--json", action="store_true", help="print JSON")
     _add_progress_flags(s)
     s.set_defaults(func=_cmd_sweep)
+
+    s = sub.add_parser("paper", help="reproduce the paper's Figs. 2, 3, 5-12: DIR/report.html with the "
+                       "paper's numbers beside the model's, and the result files")
+    s.add_argument("--out", default="paper-report", metavar="DIR", help="output directory (default paper-report)")
+    s.add_argument("--quick", action="store_true",
+                   help="shorter simulations and a 600 Hz modal basis (about a minute instead of several)")
+    s.add_argument("--level", choices=("full", "quick", "smoke"), help=argparse.SUPPRESS)
+    s.add_argument("--json", action="store_true", help="print JSON")
+    _add_progress_flags(s)
+    s.set_defaults(func=_cmd_paper)
 
 
 def build_parser():
