@@ -452,6 +452,32 @@ def _cmd_paper(args):
     print(f"wrote {rep['report']} ({level}, {time.monotonic() - t0:.0f} s)")
 
 
+def _cmd_run(args):
+    from .studies import run_config
+
+    rep = run_config(args.config, args.out, progress=_Progress(args))
+    if args.json:
+        _print_json({"report": str(rep["report"]), "results": {k: r.to_dict() for k, r in rep["results"].items()}})
+        return
+    for name in rep["results"]:
+        print(f"{name}: done")
+    print(f"wrote {rep['report']}")
+
+
+def _cmd_config_init(args):
+    from ._files import atomic_write_text
+    from .studies import CONFIG_TEMPLATE
+
+    if args.file is None:
+        sys.stdout.write(CONFIG_TEMPLATE)
+        return
+    p = Path(args.file)
+    if p.exists() and not args.force:
+        raise _ParameterError("file", str(p), "exists; use --force to overwrite")
+    atomic_write_text(p, CONFIG_TEMPLATE)
+    print(f"wrote {p}; run it with: bogietrack run {p} --out results")
+
+
 def _add_progress_flags(s):
     s.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
     s.add_argument("-v", "--verbose", action="count", default=0,
@@ -509,6 +535,21 @@ def _add_tool_commands(sub):
     s.add_argument("--json", action="store_true", help="print JSON")
     _add_progress_flags(s)
     s.set_defaults(func=_cmd_paper)
+
+    s = sub.add_parser("run", help="run a study configuration (bogietrack config init writes one): results, "
+                       "figures and DIR/report.html")
+    s.add_argument("config", help="the study's TOML file")
+    s.add_argument("--out", default="results", metavar="DIR", help="output directory (default results)")
+    s.add_argument("--json", action="store_true", help="print JSON")
+    _add_progress_flags(s)
+    s.set_defaults(func=_cmd_run)
+
+    s = sub.add_parser("config", help="study configurations")
+    cs = s.add_subparsers(dest="config_command", metavar="init")
+    s2 = cs.add_parser("init", help="write a commented starting configuration")
+    s2.add_argument("file", nargs="?", help="file to write (default: print it)")
+    s2.add_argument("--force", action="store_true", help="overwrite an existing file")
+    s2.set_defaults(func=_cmd_config_init)
 
 
 def build_parser():

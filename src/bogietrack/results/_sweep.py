@@ -93,11 +93,12 @@ class SweepResult(Result):
                         f"{c['torque_amplitude']:8.0f} {c['slip_max']:6.3f} {'y' if c['success'] else 'n'}")
         return "\n".join(rows)
 
-    def _draw(self, fig, axes, track=None):
+    def _draw(self, fig, axes, track=None, f_range=(5.0, 400.0)):
         """Resonance map: the excitation lines v0/l_s, Omega/2pi, 2 Omega/2pi over |Q/r|(v0, f)
         and the FRF peaks (top), the simulated Q and torque amplitudes against speed (bottom).
 
-        ``track``: the track drawn when the sweep has several (default the first).
+        ``track``: the track drawn when the sweep has several (default the first);
+        ``f_range``: frequency axis (Hz, logarithmic).
         """
         tracks = sorted({c["track"] for c in self.cases})
         track = tracks[0] if track is None else track
@@ -120,10 +121,9 @@ class SweepResult(Result):
         ax.plot(vv, vv * ls, "C0-", lw=2, label="v0 / l_s (sleeper passing)")
         ax.plot(vv, vv / r0 / (2 * np.pi), "C3-", lw=2, label="Omega / 2 pi (unbalance)")
         ax.plot(vv, 2 * vv / r0 / (2 * np.pi), "C3--", lw=2, label="2 Omega / 2 pi")
-        fmax = self.freqs.max() if self.freqs.size else 1300.0
-        ax.set(xlabel="train speed v0 (m/s)", ylabel="frequency (Hz)", ylim=(max(1.0, self.freqs.min() if self.freqs.size else 1.0), fmax),
-               title=f"resonance map, {track} track (FRF at {self.frf_wheel})")
         ax.set_yscale("log")
+        ax.set(xlabel="train speed v0 (m/s)", ylabel="frequency (Hz)", ylim=tuple(f_range),
+               title=f"resonance map, {track} track (FRF at {self.frf_wheel})")
         ax.legend(fontsize=8, loc="lower right", framealpha=0.9)
         qa = np.array([self.cases[i]["Q_amplitude"] for i in idx]) / 1e3
         ta = np.array([self.cases[i]["torque_amplitude"] for i in idx])
@@ -135,7 +135,7 @@ class SweepResult(Result):
         cx.set_ylabel("torque amplitude (N m)")
         h1, l1 = bx.get_legend_handles_labels()
         h2, l2 = cx.get_legend_handles_labels()
-        bx.legend(h1 + h2, l1 + l2, fontsize=8, loc="upper left")
+        bx.legend(h1 + h2, l1 + l2, fontsize=8, loc="best", framealpha=0.9)
         pad = 0.02 * (v.max() - v.min()) if v.size > 1 else 1.0
         for a in (ax, bx):
             a.set_xlim(v.min() - pad, v.max() + pad)

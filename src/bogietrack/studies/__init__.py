@@ -4,5 +4,7 @@ the paper reproduced as one HTML report."""
 
 from ._sweep import MANIFEST, run_case, run_sweep, sweep_grid
 from ._paper import LEVELS, PAPER_FIGURES, paper_report
+from ._config import CONFIG_TEMPLATE, load_config, run_config
 
-__all__ = ["MANIFEST", "run_case", "run_sweep", "sweep_grid", "LEVELS", "PAPER_FIGURES", "paper_report"]
+__all__ = ["MANIFEST", "run_case", "run_sweep", "sweep_grid", "LEVELS", "PAPER_FIGURES", "paper_report",
+           "CONFIG_TEMPLATE", "load_config", "run_config"]

@@ -264,23 +264,47 @@ def paper_report(out, level="quick", progress=None):
         tick(f"fig{n}")
 
     path = out / "report.html"
-    atomic_write_text(path, _html(figs, level, cfg, out, time.monotonic() - t0))
+    atomic_write_text(path, render_html(figs, level, cfg, out, time.monotonic() - t0,
+                                        title="On discrete-continuous modelling of the railway bogie and the "
+                                              "track: the paper reproduced"))
     return {"report": path, "figures": figs}
 
 
-def _html(figs, level, cfg, out, elapsed):
+def render_html(figs, level, cfg, out, elapsed, title="the paper reproduced",
+                intro="Paper values are quoted from its text; &ndash; where it gives none."):
+    """The self-contained HTML page of a report (figures embedded as base64 PNG).
+
+    Parameters
+    ----------
+    figs : dict
+        ``{key: {"title", "rows", "figure", "files", "notes"}}``, one section each.
+    level : str
+        Name of the settings used.
+    cfg : dict
+        ``t_end`` and ``basis_f_max`` of the settings.
+    out : pathlib.Path
+        Output directory (links are relative to it).
+    elapsed : float
+        Run time (s).
+    title, intro : str
+        Page heading and introductory sentence.
+
+    Returns
+    -------
+    str
+    """
     from .. import __version__
 
     parts = ["<!DOCTYPE html>", "<html lang='en'><head><meta charset='utf-8'>",
-             "<title>bogietrack: the paper reproduced</title>",
+             f"<title>bogietrack: {html.escape(title)}</title>",
              "<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em}"
              "table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #bbb;padding:3px 8px;"
              "font-size:0.9em}th{background:#eee}img{max-width:100%;border:1px solid #ddd}"
              ".note{color:#555;font-size:0.9em}</style></head><body>",
-             "<h1>On discrete-continuous modelling of the railway bogie and the track: the paper reproduced</h1>",
+             f"<h1>bogietrack: {html.escape(title)}</h1>",
              f"<p>bogietrack {html.escape(__version__)}, level <b>{html.escape(level)}</b> "
              f"(simulated time {cfg['t_end']:g} s, modal basis {cfg['basis_f_max']:g} Hz), "
-             f"{elapsed:.0f} s. Paper values are quoted from its text; &ndash; where it gives none.</p>",
+             f"{elapsed:.0f} s. {intro}</p>",
              "<ul>" + "".join(f"<li><a href='#fig{n}'>{html.escape(f['title'])}</a></li>" for n, f in figs.items())
              + "</ul>"]
     for n, f in figs.items():
