@@ -446,9 +446,8 @@ def _cmd_paper(args):
         print(f["title"])
         for r in f["rows"]:
             if r["paper"] is not None:
-                m = r["model"]
-                ms = f"{m:.4g}" if isinstance(m, float) else str(m)
-                print(f"  {r['quantity']:<58} paper {r['paper']!s:>10}  model {ms:>10} {r['unit']:<4} {r['difference']}")
+                ps, ms = (f"{x:.4g}" if isinstance(x, float) else str(x) for x in (r["paper"], r["model"]))
+                print(f"  {r['quantity']:<58} paper {ps:>10}  model {ms:>10} {r['unit']:<4} {r['difference']}")
     print(f"wrote {rep['report']} ({level}, {time.monotonic() - t0:.0f} s)")
 
 

@@ -56,8 +56,8 @@ _SIMS = {  # figure: (track, v0, curve radius, cant)
 
 
 def _row(quantity, paper, model, unit="", note=""):
-    if isinstance(paper, (int, float)) and isinstance(model, (int, float)) and paper is not None \
-            and model is not None and math.isfinite(model):
+    if isinstance(paper, (int, float)) and isinstance(model, (int, float)) \
+            and not isinstance(paper, bool) and not isinstance(model, bool) and math.isfinite(model):
         d = model - paper
         diff = f"{d:+.4g} {unit}".strip() + (f" ({100 * d / paper:+.1f} %)" if paper else "")
     else:
@@ -213,7 +213,7 @@ def paper_report(out, level="quick", progress=None):
                                         "nearest peak of |alpha_wheel|"))
         figs[8]["rows"].append(_row(f"{name}: number of FRF peaks above 250 Hz", 0,
                                     sum(1 for p_ in peaks if p_ > 250.0), "",
-                                    "paper: all resonance peaks lie in 0-250 Hz"))
+                                    "paper: all resonance peaks lie in 0-250 Hz; peaks of prominence >= 5 % of the maximum"))
         keep(8, r, f"fig08_frf_{name}")
     ax.set_xscale("log")
     ax.set_title(f"FRF at {defaults.FRF_WHEEL}, v0 = {defaults.V0:g} m/s")
