@@ -88,3 +88,12 @@ def test_units_and_bad_suffix(sim, tmp_path):
     assert array_unit("simulation", "slip") == "1" and array_unit("frf", "cfr") == "N/m"
     with pytest.raises(bt.ParameterError, match=r"\.csv"):
         sim.save(tmp_path / "run.xlsx")
+
+
+def test_netcdf_without_xarray_says_how_to_get_it(sim, tmp_path, monkeypatch):
+    import sys
+
+    monkeypatch.setitem(sys.modules, "xarray", None)          # import xarray now fails
+    with pytest.raises(bt.ParameterError, match=r"bogietrack\[netcdf\]"):
+        sim.save(tmp_path / "run.nc")
+    assert not (tmp_path / "run.nc").exists()
