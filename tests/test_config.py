@@ -44,3 +44,19 @@ def test_run_a_small_study(tmp_path):
 def test_bad_config(cfg, name):
     with pytest.raises(bt.ParameterError, match=name):
         load_config(cfg)
+
+
+def test_sweep_from_a_config(tmp_path):
+    cfg = tomllib.loads(CONFIG_TEMPLATE)
+    cfg["analyses"].update(track_receptance=False, frf=False, simulation=False)
+    cfg["simulation"].update(t_end=0.01, t_from=0.005, basis_f_max=60.0)
+    cfg["sweep"] = {"v0": [50.0, 60.0], "cant": [0.0]}
+    from bogietrack.studies import run_config
+
+    rep = run_config(cfg, tmp_path)
+    res = rep["results"]["sweep"]
+    assert [c["v0"] for c in res.cases] == [50.0, 60.0]
+    assert (tmp_path / "sweep" / "summary.csv").is_file() and (tmp_path / "sweep.png").is_file()
+    assert "hard_v60_Rinf_c0_a1" in rep["report"].read_text()
+    again = run_config(cfg, tmp_path)["results"]["sweep"]          # resumes: nothing to redo
+    assert again.table["Q_amplitude"].tolist() == res.table["Q_amplitude"].tolist()

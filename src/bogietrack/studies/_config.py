@@ -80,6 +80,18 @@ unbalance = true          # wheelset unbalances
 [output]
 formats = ["npz", "csv"]  # any of npz, json, csv, mat, nc (nc needs xarray)
 plots = true
+
+# A sweep of the simulation over a grid (every combination), with the [simulation]
+# settings and the excitations above; results in OUT/sweep/, its table and the
+# resonance map in the report.  Killed, the same command resumes it.
+# [sweep]
+# v0 = [30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 90.0]   # m/s
+# track = ["hard"]
+# curve_radius = [inf]     # m
+# cant = [0.0]             # m
+# amplitude = [1.0]        # factor on the excitation amplitudes
+# workers = 2              # processes on this machine
+# scheduler = "tcp://HOST:8786"   # or a Dask cluster
 """
 
 _SCHEMA = {
@@ -90,6 +102,8 @@ _SCHEMA = {
     "simulation": {"t_end": float, "t_from": float, "basis_f_max": float, "method": str, "rtol": float,
                    "hertz": str, "creep": str, "parametric": bool, "unbalance": bool, "creep_law": str},
     "output": {"formats": list, "plots": bool},
+    "sweep": {"v0": list, "track": list, "curve_radius": list, "cant": list, "amplitude": list,
+              "workers": int, "scheduler": str},
 }
 
 
@@ -129,7 +143,8 @@ def load_config(source):
             if k not in fields:
                 raise ParameterError(f"config {sec}.{k}", v, f"unknown key; allowed {sorted(fields)}")
             want = fields[k]
-            ok = isinstance(v, want) if want is not float else (isinstance(v, (int, float)) and not isinstance(v, bool))
+            ok = isinstance(v, want) and not (want is int and isinstance(v, bool)) if want is not float else \
+                (isinstance(v, (int, float)) and not isinstance(v, bool))
             if not ok:
                 raise ParameterError(f"config {sec}.{k}", v, f"a {want.__name__}")
         cfg[sec] = {**base.get(sec, {}), **given}
@@ -167,6 +182,11 @@ def run_config(source, out, progress=None):
     system = System(presets.bogie(sy["bogie"]), presets.track(sy["track"]), sy["v0"], Omega=sy.get("Omega"))
     rough = roughness_input(system, cfg["excitation"]) if cfg["excitation"] else None   # checked up front
     todo = [k for k in ("track_receptance", "modes", "frf", "simulation") if an[k]]
+    sw = cfg["sweep"]
+    if sw:
+        if "v0" not in sw:
+            raise ParameterError("config sweep.v0", None, "a list of speeds (m/s)")
+        todo.append("sweep")
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.monotonic()
     results, sections = {}, {}
@@ -188,6 +208,21 @@ def run_config(source, out, progress=None):
             freqs = np.arange(fr["f_min"], fr["f_max"] + 0.5 * fr["df"], fr["df"])
             res = system.frf(freqs, wheel=fr["wheel"], basis_f_max=fr.get("basis_f_max", sim["basis_f_max"]))
             rows.append(_r("peaks of the wheel receptance", ", ".join(f"{f:.0f}" for f in res.peaks_hz["wheel"]), "Hz"))
+        elif name == "sweep":
+            from ._sweep import run_sweep
+
+            opts = {k2: sim[k2] for k2 in ("hertz", "creep", "parametric", "unbalance", "creep_law") if k2 in sim}
+            res = run_sweep(out / "sweep", sw["v0"], track=sw.get("track", [sy["track"]]),
+                            curve_radius=sw.get("curve_radius", [cu["radius"]]), cant=sw.get("cant", [cu["cant"]]),
+                            amplitude=sw.get("amplitude", [1.0]), bogie=sy["bogie"],
+                            excitations=cfg["excitation"], t_end=sim["t_end"], t_from=sim.get("t_from"),
+                            basis_f_max=sim["basis_f_max"], run={"method": sim["method"], "rtol": sim["rtol"]},
+                            options=opts, workers=sw.get("workers", 1), scheduler=sw.get("scheduler"))
+            for c in res.cases:
+                rows.append(_r(f"{c['key']}: Q min-max, Q amplitude, torque amplitude, max slip",
+                               f"{c['Q_min'] / 1e3:.2f}-{c['Q_max'] / 1e3:.2f} kN, {c['Q_amplitude'] / 1e3:.2f} kN, "
+                               f"{c['torque_amplitude']:.0f} N m, {c['slip_max']:.3f}", ""))
+            notes.append("each case's files are in sweep/cases/; the table in sweep/summary.csv")
         else:
             opts = {k2: sim[k2] for k2 in ("hertz", "creep", "parametric", "unbalance") if k2 in sim}
             if "creep_law" in sim:
@@ -213,6 +248,8 @@ def run_config(source, out, progress=None):
             fig = out / f"{name}.png"
             if name == "modes":
                 res.plot(fig, figure="bending")
+            elif name == "sweep":
+                res.plot(fig, track=res.cases[0]["track"])
             else:
                 res.plot(fig, **kw)
         results[name] = res
