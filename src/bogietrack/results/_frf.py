@@ -65,12 +65,13 @@ class FRFResult(Result):
         arrays.update({f"alpha_{k}": v for k, v in self.receptance.items()})
         return arrays
 
-    def _draw(self, fig, axes, output="wheel", label=None):
+    def _draw(self, fig, axes, output="wheel", label=None, log_frequency=True):
         """Magnitude of one receptance against frequency (Fig. 8 style).
 
         ``output``: ``"wheel"``, ``"rail"``, ``"relative"`` or ``"contact_force"``;
-        ``label``: legend entry (default the track name).  Pass the same Axes to
-        several results to overlay tracks.
+        ``label``: legend entry (default the track name); ``log_frequency``: a
+        logarithmic frequency axis (the peaks lie in 0-250 Hz of 0-1300 Hz).
+        Pass the same Axes to several results to overlay tracks.
         """
         ax = axes[0, 0]
         if output == "contact_force":
@@ -80,6 +81,11 @@ class FRFResult(Result):
         else:
             raise ParameterError("output", output, "wheel, rail, relative or contact_force")
         ax.semilogy(self.freqs, y, label=label or self.track)
+        if log_frequency and np.all(self.freqs > 0):
+            ax.set_xscale("log")
+        v0 = self.info.get("v0_m_per_s")
+        ax.set_title(f"FRF, unit force pair at {self.wheel}" + ("" if v0 is None else f", v0 = {v0:g} m/s"),
+                     fontsize=10)
         ax.set_xlabel("frequency (Hz)")
         ax.set_ylabel(unit)
         ax.grid(True, which="both", alpha=0.3)
