@@ -40,7 +40,9 @@ def assert_same(a, b, path="r"):
 
 
 @pytest.fixture(scope="module")
-def results(system_hard_small):
+def results(system_hard_small, tmp_path_factory):
+    from bogietrack.studies import run_sweep
+
     s = system_hard_small
     trk = s.track_receptance(freqs=FREQS)
     out = {
@@ -51,12 +53,14 @@ def results(system_hard_small):
         "frf": s.frf(FREQS, basis_f_max=400.0, formula="paper"),
         "simulation": s.simulate(0.004, basis_f_max=400.0),
         "wheelset_modes": s.wheelset_modes(bending_f_max=120.0, torsion_f_max=400.0),
+        "sweep": run_sweep(tmp_path_factory.mktemp("sweep"), [50.0, 60.0], t_end=0.004, basis_f_max=60.0,
+                           frf_freqs=FREQS),
     }
     return out
 
 
 KINDS = ["track_receptance", "track_receptance_no_reference", "tracks", "modes", "frf", "simulation",
-         "wheelset_modes"]
+         "wheelset_modes", "sweep"]
 
 
 @pytest.mark.parametrize("kind", KINDS)
@@ -151,7 +155,7 @@ def test_load_refuses_foreign_truncated_and_newer_files(results, tmp_path):
 
 def test_every_result_kind_is_covered():
     kinds = {c.kind for c in _subclasses(Result)}
-    assert kinds == {"track_receptance", "tracks", "modes", "frf", "simulation", "wheelset_modes"}
+    assert kinds == {"track_receptance", "tracks", "modes", "frf", "simulation", "wheelset_modes", "sweep"}
 
 
 def _subclasses(cls):
