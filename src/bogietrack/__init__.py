@@ -15,7 +15,9 @@ from ._validation import ParameterError
 from ._system import System
 from ._threads import blas_threads, set_blas_threads
 from .results._io import load
+from ._rerun import rerun, same_result
 
 __version__ = "0.1.0"
 
-__all__ = ["ParameterError", "System", "blas_threads", "load", "presets", "set_blas_threads", "__version__"]
+__all__ = ["ParameterError", "System", "blas_threads", "load", "rerun", "same_result", "presets",
+           "set_blas_threads", "__version__"]
