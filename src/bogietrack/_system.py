@@ -14,10 +14,15 @@ from __future__ import annotations
 import numpy as np
 
 from . import defaults
-from ._validation import ParameterError, check_bool, check_number
+from ._validation import (ParameterError, check_bool, check_choice, check_curve, check_freqs,
+                          check_number, check_options, check_parameters, check_run)
 from .params import Bogie, Track
 
 __all__ = ["System"]
+
+#: Keyword options of :class:`bogietrack.analysis.Simulation`.
+_SIMULATION_OPTIONS = ("hertz", "creep", "parametric", "unbalance", "roughness", "force", "creep_law",
+                       "curve_radius", "cant")
 
 
 class System:
@@ -53,6 +58,10 @@ class System:
         if track is not None and not isinstance(track, Track):
             raise ParameterError("track", type(track).__name__, "must be a bogietrack Track "
                                  "(bogietrack.presets.track(name)) or None")
+        # every number within its allowed and plausible range (also for objects built in Python)
+        check_parameters(bogie, "bogie")
+        if track is not None:
+            check_parameters(track, "track")
         object.__setattr__(self, "_bogie", bogie)
         object.__setattr__(self, "_track", track)
         object.__setattr__(self, "_v0", check_number("v0", v0, low=0.0, low_open=True, high=120.0))
@@ -268,7 +277,7 @@ class System:
             springs=None if springs is None else [float(x) for x in springs]))
 
     def frf(self, freqs=None, wheel=defaults.FRF_WHEEL, basis_f_max=defaults.BASIS_F_MAX, residual=True,
-            formula="complex"):
+            formula="complex", **unknown):
         """Frequency response to a unit vertical wheel-rail force pair, (3.14)-(3.17), Fig. 8.
 
         Parameters
@@ -284,15 +293,37 @@ class System:
             Add the static residual of the truncated modes.
         formula : str
             ``"complex"`` or ``"paper"`` (also (3.17) as printed).
+        **unknown
+            Refused with a :class:`ParameterError` naming the option.
 
         Returns
         -------
         bogietrack.results.FRFResult
+
+        Raises
+        ------
+        ParameterError
+            Also if the modal basis ends below the highest frequency asked
+            (``basis_f_max < max(freqs)``): the truncated modes would be missing
+            from the band.
         """
         from .analysis import frf
 
+        check_options("System.frf", unknown, ("freqs", "wheel", "basis_f_max", "residual", "formula"))
         if wheel not in defaults.WHEELS:
             raise ParameterError("wheel", wheel, f"one of {', '.join(defaults.WHEELS)}")
+        check_choice("formula", formula, ("complex", "paper"))
+        residual = check_bool("residual", residual)
+        if freqs is not None:
+            # > 0: the rigid rotation of the wheelsets has no static receptance (0 Hz is singular)
+            freqs = check_freqs(freqs, positive=True)
+            if freqs.size > 1_000_000:
+                raise ParameterError("freqs", f"{freqs.size} frequencies", "at most 1000000")
+        f_top = defaults.FRF_F_MAX if freqs is None else float(freqs.max())
+        fb = check_number("basis_f_max", basis_f_max, low=1.0, high=5000.0)
+        if fb < f_top:
+            raise ParameterError("basis_f_max", fb, f"the modal basis must cover the band asked: allowed "
+                                 f"[{f_top:g}, 5000] Hz for frequencies up to {f_top:g} Hz")
         res = frf(self.modal_model(basis_f_max), freqs=freqs, wheel=wheel, residual=residual,
                   formula=formula)
         res.meta = self.meta(analysis="frf", wheel=wheel, basis_f_max_hz=float(basis_f_max),
@@ -319,6 +350,7 @@ class System:
         """
         from .analysis import Simulation
 
+        check_options("System.simulation", options, _SIMULATION_OPTIONS)
         return Simulation(self.modal_model(basis_f_max), **options)
 
     def simulate(self, t_end=defaults.T_END, basis_f_max=defaults.BASIS_F_MAX, run=None, **options):
@@ -342,6 +374,14 @@ class System:
         """
         if run is not None and not isinstance(run, dict):
             raise ParameterError("run", run, "a dict of run options (method, rtol, n_out, max_step)")
+        check_options("Simulation.run (run=)", run or {}, ("method", "rtol", "atol", "n_out", "max_step"))
+        check_options("System.simulation", options, _SIMULATION_OPTIONS)
+        # the cheap checks before the modal model is built
+        check_run(t_end, **(run or {}))
+        self._need_track("simulate")
+        check_number("basis_f_max", basis_f_max, low=1.0, high=5000.0)
+        check_curve(options.get("curve_radius", float("inf")), options.get("cant", 0.0), self._v0,
+                    self._track.rail_spacing, self._bogie.cg_height)
         res = self.simulation(basis_f_max=basis_f_max, **options).run(t_end, **(run or {}))
         opts = {k: (v if isinstance(v, (int, float, str, bool, type(None))) else repr(v))
                 for k, v in options.items()}

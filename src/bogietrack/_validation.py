@@ -7,7 +7,12 @@ from __future__ import annotations
 
 import math
 
-__all__ = ["ParameterError", "check_number", "check_int", "check_bool", "check_choice", "check_freqs"]
+__all__ = ["ParameterError", "check_number", "check_int", "check_bool", "check_choice", "check_freqs",
+           "check_quantity", "check_parameters", "check_options", "check_output_path", "check_output_dir",
+           "checked_function", "count_check", "check_run", "check_curve", "SOLVER_METHODS"]
+
+#: The :func:`scipy.integrate.solve_ivp` methods a simulation accepts.
+SOLVER_METHODS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
 
 
 class ParameterError(ValueError):
@@ -79,7 +84,7 @@ def check_number(name, value, *, low=None, high=None, low_open=False, high_open=
     if high is not None:
         bad |= (arr >= high) if high_open else (arr > high)
     if np.any(bad):
-        shown = value if arr.ndim == 0 else arr[bad].ravel()[0]
+        shown = value if arr.ndim == 0 else float(arr[bad].ravel()[0])
         if arr.ndim == 0:
             shown = float(arr)
         raise ParameterError(name, shown if not (isinstance(shown, float) and math.isnan(shown)) else float("nan"), rng + ("" if not allow_inf else ", +inf allowed") + ", finite" * (not allow_inf))
@@ -169,3 +174,313 @@ def check_freqs(freqs, name="freqs", positive=False):
     if arr.ndim != 1 or arr.size == 0:
         raise ParameterError(name, freqs, "must be a non-empty 1-D array of frequencies in Hz")
     return arr.astype(float)
+
+
+def check_quantity(path, value, meta):
+    """Check one parameter value against the metadata of its dataclass field.
+
+    The field metadata (:mod:`bogietrack.params`) gives the unit, the allowed
+    range (``low``, ``low_open``, ``inf``) and the physically plausible range
+    ``plausible = (low, high)`` with its ``plausible_source``.
+
+    Parameters
+    ----------
+    path : str
+        Key path used in the message (``"bogie.wheel.radius"``).
+    value : object
+        The value.
+    meta : mapping
+        The field metadata.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    ParameterError
+        If the value is not a real number, not finite (``+inf`` only where
+        allowed), outside the allowed range or outside the plausible range.
+    """
+    unit = meta["unit"]
+    if isinstance(value, bool) or not isinstance(value, (int, float)) and not _is_real_scalar(value):
+        raise ParameterError(path, value, f"must be a number in {unit}")
+    val = float(value)
+    low, low_open, allow_inf = meta["low"], meta["low_open"], meta["inf"]
+    rng = f"{'(' if low_open else '['}{low:g}, {'inf]' if allow_inf else 'inf)'} {unit}"
+    if math.isnan(val) or (math.isinf(val) and not (allow_inf and val > 0)):
+        raise ParameterError(path, val, f"must be finite, allowed {rng}")
+    if (val <= low) if low_open else (val < low):
+        what = "positive" if low_open else "non-negative"
+        raise ParameterError(path, val, f"must be {what}, allowed {rng}")
+    plaus = meta.get("plausible")
+    if plaus is not None and not (allow_inf and math.isinf(val)) and not plaus[0] <= val <= plaus[1]:
+        hint = ""
+        if unit == "m" and plaus[0] <= val / 1000.0 <= plaus[1]:
+            hint = " (a length in mm? give metres)"
+        raise ParameterError(path, val, f"outside the plausible range [{plaus[0]:g}, {plaus[1]:g}] {unit}"
+                             f"{' or inf' if allow_inf else ''}{hint}; source: {meta.get('plausible_source', '')}")
+    return val
+
+
+def _is_real_scalar(value):
+    import numpy as np
+
+    return isinstance(value, (np.integer, np.floating)) and not isinstance(value, np.bool_)
+
+
+def check_parameters(obj, path):
+    """Check every number of a parameter dataclass (recursively) with :func:`check_quantity`.
+
+    Parameters
+    ----------
+    obj : dataclass instance
+        A :class:`bogietrack.params.Bogie`, :class:`bogietrack.params.Track` or one
+        of their parts.
+    path : str
+        Key path of ``obj`` (``"bogie"``, ``"track"``).
+
+    Returns
+    -------
+    object
+        ``obj`` itself.
+    """
+    import dataclasses
+
+    for f in dataclasses.fields(obj):
+        v = getattr(obj, f.name)
+        p = f"{path}.{f.name}"
+        if "unit" in f.metadata:
+            check_quantity(p, v, f.metadata)
+        elif isinstance(v, tuple):
+            for i, it in enumerate(v):
+                if dataclasses.is_dataclass(it):
+                    check_parameters(it, f"{p}[{i}]")
+        elif dataclasses.is_dataclass(v) and not isinstance(v, type):
+            check_parameters(v, p)
+    return obj
+
+
+def check_options(where, given, allowed):
+    """Refuse keyword options that ``where`` does not know (instead of a bare ``TypeError``).
+
+    Parameters
+    ----------
+    where : str
+        The function, for the message (``"System.frf"``).
+    given : mapping
+        The options received.
+    allowed : sequence of str
+        The option names it accepts.
+    """
+    for key in given:
+        if key not in allowed:
+            import difflib
+
+            close = difflib.get_close_matches(key, allowed, n=1)
+            hint = f"; did you mean {close[0]!r}?" if close else ""
+            raise ParameterError(key, given[key], f"not an option of {where}, which takes "
+                                 f"{', '.join(allowed)}{hint}")
+
+
+def check_output_path(name, path, suffixes=None):
+    """Check, before any work, that a result can be written to ``path``.
+
+    Parameters
+    ----------
+    name : str
+        Option name for the message (``"--save"``).
+    path : str or path-like
+        Destination file.
+    suffixes : sequence of str, optional
+        Allowed suffixes (``(".json", ".npz")``).
+
+    Returns
+    -------
+    pathlib.Path
+    """
+    import os
+    from pathlib import Path
+
+    p = Path(path)
+    if suffixes is not None and p.suffix.lower() not in suffixes:
+        raise ParameterError(name, str(path), f"must end in {' or '.join(suffixes)}")
+    if p.is_dir():
+        raise ParameterError(name, str(path), "is a directory, expected a file name")
+    parent = p.parent if str(p.parent) else Path(".")
+    if not parent.is_dir():
+        raise ParameterError(name, str(path), f"directory {str(parent)!r} does not exist")
+    if not os.access(parent, os.W_OK):
+        raise ParameterError(name, str(path), f"directory {str(parent)!r} is not writable")
+    return p
+
+
+def check_output_dir(name, path, create=False):
+    """Check, before any work, that ``path`` is (or, with ``create``, can become) a writable directory.
+
+    Parameters
+    ----------
+    name : str
+        Option name for the message.
+    path : str or path-like
+    create : bool
+        Accept a missing directory whose parent exists (it is made when written).
+
+    Returns
+    -------
+    pathlib.Path
+    """
+    import os
+    from pathlib import Path
+
+    p = Path(path)
+    if p.exists() and not p.is_dir():
+        raise ParameterError(name, str(path), "exists and is not a directory")
+    if not p.exists():
+        if not (create and p.parent.is_dir()):
+            raise ParameterError(name, str(path), "directory does not exist")
+        return p
+    if not os.access(p, os.W_OK):
+        raise ParameterError(name, str(path), "directory is not writable")
+    return p
+
+
+def checked_function(name, fn, size):
+    """Wrap a user function of time so that a wrong or non-finite return value is named.
+
+    Parameters
+    ----------
+    name : str
+        Name for the message (``"roughness"``).
+    fn : callable
+        ``fn(t) -> array_like`` of ``size`` numbers.
+    size : int
+        Number of values expected.
+
+    Returns
+    -------
+    callable
+        ``g(t)`` returning a float array of shape ``(size,)``; raises
+        :class:`ParameterError` naming ``name(t)`` if ``fn`` returns anything else.
+    """
+    import numpy as np
+
+    def g(t):
+        v = fn(t)
+        try:
+            a = np.asarray(v, dtype=float).reshape(-1)
+        except (TypeError, ValueError):
+            raise ParameterError(f"{name}(t = {t:.6g} s)", v, f"must return {size} real numbers") from None
+        if a.size != size or not np.all(np.isfinite(a)):
+            raise ParameterError(f"{name}(t = {t:.6g} s)", a.tolist() if a.size <= 8 else f"array {a.shape}",
+                                 f"must return {size} finite numbers")
+        return a
+
+    return g
+
+
+def count_check(name, value, low, high):
+    """Check a count given on the command line or in the API (an integer in ``[low, high]``).
+
+    Parameters
+    ----------
+    name : str
+    value : object
+    low, high : int
+
+    Returns
+    -------
+    int
+    """
+    if isinstance(value, float) and value.is_integer():
+        value = int(value)
+    return check_int(name, value, low, high=high)
+
+
+def check_run(t_end, t_start=0.0, method="RK45", rtol=1e-6, atol=None, n_out=None, max_step=None):
+    """Check the options of a simulation run (before any model is built).
+
+    Parameters
+    ----------
+    t_end, t_start : float
+        End and start time (s), ``0 <= t_start < t_end <= 100``.
+    method : str
+        One of :data:`SOLVER_METHODS`.
+    rtol : float
+        Relative tolerance in ``[1e-10, 1e-3]``: below, the steps approach
+        round-off and the run crawls; above, the error control lets the stiff
+        contact modes blow up (``Q ~ 1e17 N`` at ``rtol = 1``).
+    atol : float, optional
+        Absolute tolerance, ``(0, 1]``.
+    n_out : int, optional
+        Number of output times, ``[2, 1e7]``.
+    max_step : float, optional
+        Largest step (s), ``> 0``.
+
+    Returns
+    -------
+    dict
+        The checked values.
+    """
+    t_start = check_number("t_start", t_start, low=0.0, high=100.0)
+    t_end = check_number("t_end", t_end, low=t_start, low_open=True, high=100.0)
+    method = check_choice("method", method, SOLVER_METHODS)
+    rtol = check_number("rtol", rtol, low=1e-10, high=1e-3)
+    if atol is not None and not hasattr(atol, "__len__"):
+        atol = check_number("atol", atol, low=0.0, low_open=True, high=1.0)
+    if n_out is not None:
+        n_out = count_check("n_out", n_out, 2, 10_000_000)
+    if max_step is not None:
+        max_step = check_number("max_step", max_step, low=0.0, low_open=True)
+    return {"t_end": t_end, "t_start": t_start, "method": method, "rtol": rtol, "atol": atol,
+            "n_out": n_out, "max_step": max_step}
+
+
+def check_curve(curve_radius, cant, v0, rail_spacing, cg_height):
+    """Check a curve radius and cant: plausible, and no wheel lifted off by the load transfer.
+
+    Parameters
+    ----------
+    curve_radius : float
+        R_0 (m), > 0 left turn, < 0 right turn, ``inf`` straight; ``|R_0| >= 150 m``
+        (TSI INF 4.2.3.4: smallest horizontal design radius).
+    cant : float
+        Superelevation (m) in ``[0, 0.25]``; only on a curve.
+    v0 : float
+        Speed (m/s).
+    rail_spacing : float
+        Distance a of the contact points (m).
+    cg_height : float
+        Height of the carried centre of gravity (m).
+
+    Returns
+    -------
+    (float, float)
+        ``(R0, cant)``.
+
+    Raises
+    ------
+    ParameterError
+        Also if the quasi-static load transfer of the unbalanced lateral
+        acceleration exceeds the static wheel load (``|a| >= g a / (2 h)``): the
+        inner wheels would lift off.
+    """
+    R0 = float(check_number("curve_radius", curve_radius, allow_inf=True))
+    if R0 == 0.0 or (math.isinf(R0) and R0 < 0):
+        raise ParameterError("curve_radius", R0, "non-zero (m), +inf for straight track")
+    cant = check_number("cant", cant, low=0.0, high=0.25)
+    if math.isinf(R0):
+        if cant != 0.0:
+            raise ParameterError("cant", cant, "only on a curve (a finite curve_radius); 0 on straight track")
+        return R0, cant
+    if abs(R0) < 150.0:
+        raise ParameterError("curve_radius", R0, "allowed |R0| >= 150 m (TSI INF 4.2.3.4: smallest horizontal "
+                             "design radius 150 m), +inf for straight track")
+    g = 9.81
+    a_nc = v0 ** 2 / R0 - math.copysign(g * cant / rail_spacing, R0)
+    limit = g * rail_spacing / (2.0 * cg_height)
+    if abs(a_nc) >= limit:
+        r_min = v0 ** 2 / (limit + g * cant / rail_spacing)
+        raise ParameterError("curve_radius", R0, f"the quasi-static load transfer lifts the inner wheels off "
+                             f"at v0 = {v0:g} m/s, cant {cant:g} m: allowed |R0| > {r_min:.0f} m")
+    return R0, cant

@@ -1,8 +1,12 @@
 """The ``bogietrack`` command.
 
 Every analysis prints a human-readable summary, or JSON with ``--json``.  Bad
-input (an unknown preset, an invalid edit of a preset file) prints the one-line
-``ParameterError`` message on stderr and exits with status 2.
+input (an unknown preset, an invalid edit of a preset file, a value outside its
+range, an option given twice, an option that the other options make meaningless)
+prints one line on stderr naming the option, its value and what is allowed, and
+exits with status 2 -- before any long computation and before any file is
+written.  A simulation that fails numerically exits with status 1 after writing
+its (marked) partial results; Ctrl-C exits quietly with status 130.
 """
 
 from __future__ import annotations
@@ -22,6 +26,250 @@ def _print_json(obj):
     from .results import jsonable
 
     print(json.dumps(jsonable(obj), indent=2, allow_nan=False))
+
+
+# ----------------------------------------------------------------------------- argument checks
+class _Parser(argparse.ArgumentParser):
+    """An argument parser whose usage errors are one line (and exit 2), and which
+    remembers its options and commands (for refusing an option given twice)."""
+
+    def __init__(self, *a, **kw):
+        self.options = {}
+        self.commands = None
+        super().__init__(*a, **kw)
+
+    def add_argument(self, *a, **kw):
+        act = super().add_argument(*a, **kw)
+        for o in act.option_strings:
+            if o.startswith("--"):
+                self.options[o] = act
+        return act
+
+    def add_subparsers(self, **kw):
+        self.commands = super().add_subparsers(**kw)
+        return self.commands
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
+def _num(opt, value, low=None, high=None, low_open=False, high_open=False):
+    from ._validation import check_number
+
+    if value is None:
+        return None
+    return check_number(opt, value, low=low, high=high, low_open=low_open, high_open=high_open)
+
+
+def _refuse(opt, value, allowed):
+    raise _ParameterError(opt, value, allowed)
+
+
+def _check_plot(opt, path):
+    if path is not None:
+        from .results import check_figure_path
+
+        try:
+            check_figure_path(path)
+        except _ParameterError as exc:
+            raise _ParameterError(opt, path, exc.allowed) from None
+
+
+def _check_save(opt, path):
+    if path is not None:
+        from ._validation import check_output_path
+
+        check_output_path(opt, path, (".json", ".npz"))
+
+
+def _check_distinct(args, *opts):
+    paths = [(o, getattr(args, d)) for o, d in opts if getattr(args, d, None)]
+    seen = {}
+    for o, v in paths:
+        key = str(Path(v).resolve())
+        if key in seen:
+            _refuse(o, v, f"the same file as {seen[key]}; give different files")
+        seen[key] = o
+
+
+def _check_preset(kind, opt, name):
+    from . import presets
+
+    try:
+        return presets.load(kind, name)
+    except _ParameterError as exc:
+        if exc.name in (f"{kind} preset", f"{kind} file"):
+            raise _ParameterError(opt, name, exc.allowed) from None
+        raise
+
+
+def _refuse_repeated(parser, argv):
+    """Refuse an option given twice (argparse would silently keep the last one)."""
+    sub = parser.commands
+    tokens = list(argv)
+    if sub is None or not tokens:
+        return
+    cmd = next((t for t in tokens if not t.startswith("-")), None)
+    if cmd not in sub.choices or cmd == "preset":
+        return
+    opts = sub.choices[cmd].options
+    count = {}
+    for tok in tokens[tokens.index(cmd) + 1:]:
+        if tok == "--":
+            break
+        if not tok.startswith("--"):
+            continue
+        name = tok.split("=", 1)[0]
+        hits = [name] if name in opts else [o for o in opts if o.startswith(name)]
+        if len({id(opts[h]) for h in hits}) != 1:
+            continue
+        act = opts[hits[0]]
+        if act.dest == "help":
+            continue
+        count.setdefault(act.dest, []).append(tok)
+    for dest, toks in count.items():
+        if len(toks) > 1:
+            extra = " (list several values after one flag)" if dest == "track" and cmd == "frf" else ""
+            _refuse(toks[0].split("=", 1)[0], f"{len(toks)} times", f"give it once{extra}")
+
+
+def _check_args(args):
+    """Every option of the command, checked before any computation or file is written."""
+    from . import defaults as d
+
+    c = args.command
+    if c in ("track", "tracks", "modes", "frf", "simulate", "identify-bogie"):
+        args.bogie_obj = _check_preset("bogie", "--bogie", args.bogie)
+    if c == "track":
+        args.track_obj = _check_preset("track", "--track", args.track)
+    if c == "tracks":
+        for n in args.names or []:
+            _check_preset("track", "track", n)
+        if len(set(args.names or [])) != len(args.names or []):
+            _refuse("names", args.names, "each track once")
+    if c in ("track", "tracks"):
+        _check_plot("--plot", args.plot)
+        _check_save("--save", args.save)
+        _check_distinct(args, ("--plot", "plot"), ("--save", "save"))
+    if c == "identify-track":
+        from ._validation import check_output_dir
+        from .track import TRACK_DATA
+
+        for n in args.names or []:
+            if n not in TRACK_DATA:
+                _refuse("names", n, f"a track type: {', '.join(TRACK_DATA)}")
+        if args.out is not None:
+            check_output_dir("--out", args.out)
+        _num("--half-wheelbase", args.half_wheelbase, 0.5, 2.0)
+    if c == "modes":
+        ws = args.wheelset_only
+        if args.free and not ws:
+            _refuse("--free", True, "only with --wheelset-only")
+        if args.springs is not None and not ws:
+            _refuse("--springs", args.springs, "only with --wheelset-only")
+        if args.springs is not None and args.free:
+            _refuse("--springs", args.springs, "not with --free (free-free has no springs)")
+        if ws:
+            for opt, dest in (("--campbell", "campbell"), ("--plot", "plot"), ("--track", "track")):
+                if getattr(args, dest):
+                    _refuse(opt, getattr(args, dest), "not with --wheelset-only (a wheelset on its own has "
+                            "no track and no figure here)")
+        else:
+            if args.track is None:
+                args.track = "hard"
+            if args.track.lower() != "none":
+                args.track_obj = _check_preset("track", "--track", args.track)
+        _num("--v0", args.v0, 0.0, 120.0, low_open=True)
+        _num("--spin", args.Omega, -1e4, 1e4)
+        _num("--bending-fmax", args.bending_fmax, 1.0, 2000.0)
+        _num("--torsion-fmax", args.torsion_fmax, 1.0, 5000.0)
+        if not 0 <= args.campbell <= 101:
+            _refuse("--campbell", args.campbell, "a number of spins in [0, 101] (each costs ~4 s), 0 for none")
+        if args.campbell == 1:
+            _refuse("--campbell", 1, "at least 2 spins for a diagram, or 0 for none")
+        if args.springs is not None:
+            for v in args.springs:
+                _num("--springs", v, 1e4, 1e9)
+        if args.plot is not None:
+            pp = Path(args.plot)
+            if pp.suffix:
+                _check_plot("--plot", args.plot)
+            elif pp.exists() and not pp.is_dir():
+                _refuse("--plot", args.plot, "exists and is not a directory (a directory for the figures, "
+                        "or a file name with a figure suffix)")
+            elif not pp.parent.is_dir():
+                _refuse("--plot", args.plot, f"directory {str(pp.parent)!r} does not exist")
+        _check_save("--save", args.save)
+    if c == "frf":
+        names = args.track or ["hard"]
+        if len(set(names)) != len(names):
+            _refuse("--track", names, "each track once")
+        args.track = names
+        args.track_objs = [_check_preset("track", "--track", n) for n in names]
+        if args.wheel not in d.WHEELS:
+            _refuse("--wheel", args.wheel, f"one of {', '.join(d.WHEELS)}")
+        _num("--v0", args.v0, 0.0, 120.0, low_open=True)
+        _num("--fmin", args.fmin, 0.0, 5000.0, low_open=True)
+        _num("--fmax", args.fmax, args.fmin, 5000.0)
+        _num("--df", args.df, 0.0, None, low_open=True)
+        n = (args.fmax - args.fmin) / args.df + 1
+        if n > 100_000:
+            _refuse("--df", args.df, f"gives {n:.3g} frequencies, at most 100000: allowed "
+                    f"[{(args.fmax - args.fmin) / 99_999:.3g}, inf) Hz")
+        if not args.fmax <= args.basis_fmax <= 5000.0:
+            _refuse("--basis-fmax", args.basis_fmax, f"the modal basis must cover the band: allowed "
+                    f"[{args.fmax:g}, 5000] Hz for --fmax {args.fmax:g} Hz")
+        outs = ("wheel", "rail", "relative", "contact_force")
+        if args.output is not None and not args.plot:
+            _refuse("--output", args.output, "only with --plot")
+        if args.output is None:
+            args.output = "wheel"
+        if args.output not in outs:
+            _refuse("--output", args.output, f"one of {', '.join(outs)}")
+        if args.arrays and not args.json:
+            _refuse("--arrays", True, "only with --json")
+        if args.save and len(names) != 1:
+            _refuse("--save", args.save, "one track at a time")
+        _check_plot("--plot", args.plot)
+        _check_save("--save", args.save)
+        _check_distinct(args, ("--plot", "plot"), ("--save", "save"))
+    if c == "simulate":
+        args.track_obj = _check_preset("track", "--track", args.track)
+        _num("--v0", args.v0, 0.0, 120.0, low_open=True)
+        _num("--t-end", args.t_end, 0.0, 100.0, low_open=True)
+        _num("--basis-fmax", args.basis_fmax, 1.0, 5000.0)
+        from ._validation import SOLVER_METHODS, check_curve
+
+        if args.cant and args.curve_radius is None:
+            _refuse("--cant", args.cant, "only with --curve-radius (straight track has no cant)")
+        _num("--cant", args.cant, 0.0, 0.25)
+        if args.curve_radius is not None:
+            _num("--curve-radius", args.curve_radius)
+            try:
+                check_curve(args.curve_radius, args.cant, args.v0, args.track_obj.rail_spacing,
+                            args.bogie_obj.cg_height)
+            except _ParameterError as exc:
+                raise _ParameterError("--" + exc.name.replace("_", "-"), exc.value, exc.allowed) from None
+        if args.method not in SOLVER_METHODS:
+            _refuse("--method", args.method, f"one of {', '.join(SOLVER_METHODS)}")
+        _num("--rtol", args.rtol, 1e-10, 1e-3)
+        _check_plot("--plot", args.plot)
+        _check_save("--save", args.save)
+        _check_distinct(args, ("--plot", "plot"), ("--save", "save"))
+    if c == "identify-bogie":
+        from ._validation import check_output_path
+
+        args.track_obj = _check_preset("track", "--track", args.track)
+        _num("--spin", args.Omega, -1e4, 1e4)
+        if not 1 <= args.max_nfev <= 10_000:
+            _refuse("--max-nfev", args.max_nfev, "an integer in [1, 10000]")
+        if args.dry_run and args.out:
+            _refuse("--out", args.out, "not with --dry-run (nothing is written)")
+        if args.out:
+            check_output_path("--out", args.out, (".toml",))
+        if args.table:
+            check_output_path("--table", args.table)
+        _check_distinct(args, ("--out", "out"), ("--table", "table"))
 
 
 def _cmd_presets(args):
@@ -91,10 +339,15 @@ def _cmd_identify_track(args):
     from ._files import atomic_write_text
     from .track import TRACK_DATA, identify_track
 
+    from ._validation import check_parameters
+
     out_dir = Path(args.out) if args.out else Path.cwd()
     summary = {}
-    for name in args.names or list(TRACK_DATA):
-        trk, src, rep = identify_track(name, half_wheelbase=args.half_wheelbase)
+    found = {}
+    for name in args.names or list(TRACK_DATA):  # identify and check all before writing any
+        found[name] = identify_track(name, half_wheelbase=args.half_wheelbase)
+        check_parameters(found[name][0], f"identified track {name}")
+    for name, (trk, src, rep) in found.items():
         header = (f"bogietrack track preset: {name}\n{TRACK_DATA[name]['description']}\n"
                   "Cushion numbers are regenerated by `bogietrack identify-track`; do not edit them by hand.\n"
                   "Source tags: [PAPER] fixed by the paper, [SRC] public source, [DER] derived, "
@@ -190,7 +443,9 @@ def _cmd_frf(args):
         if args.plot:
             fig = res.plot(ax=None if fig is None else fig.axes[0], output=args.output)
     if args.plot:
-        fig.savefig(args.plot, dpi=120, bbox_inches="tight")
+        from .results import save_figure
+
+        save_figure(fig, args.plot)
     if args.save:
         if len(out) != 1:
             raise _ParameterError("--save", args.save, "one track at a time")
@@ -251,7 +506,7 @@ def _cmd_simulate(args):
         if args.plot:
             print(f"figure written to {args.plot}")
     if not res.success:
-        raise SystemExit(1)
+        raise _SimulationFailed(res.message)
 
 
 def _cmd_identify_bogie(args):
@@ -288,7 +543,7 @@ def build_parser():
     -------
     argparse.ArgumentParser
     """
-    p = argparse.ArgumentParser(prog="bogietrack", description="Medium-frequency dynamics of a railway bogie on a parametric track (every analysis takes --json).")
+    p = _Parser(prog="bogietrack", description="Medium-frequency dynamics of a railway bogie on a parametric track (every analysis takes --json).")
     p.add_argument("--version", action="version", version=f"bogietrack {__version__}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
 
@@ -329,7 +584,7 @@ def build_parser():
     s.set_defaults(func=_cmd_identify_track)
     s = sub.add_parser("modes", help="natural vibrations: bending, torsion, lateral (Sec. 3.1, Figs. 6, 7)")
     s.add_argument("--bogie", default="25ANa", help="bogie preset name or TOML file (default: 25ANa)")
-    s.add_argument("--track", default="hard", help="track preset name or TOML file, or 'none' (default: hard)")
+    s.add_argument("--track", default=None, help="track preset name or TOML file, or 'none' (default: hard)")
     s.add_argument("--v0", type=float, default=defaults.V0,
                    help=f"train speed (m/s), default {defaults.V0}; the spin is Omega = v0 / r0")
     s.add_argument("--spin", "--omega", dest="Omega", type=float, default=None,
@@ -351,7 +606,7 @@ def build_parser():
 
     s = sub.add_parser("frf", help="frequency response to a wheel-rail force pair (3.14)-(3.17), Fig. 8")
     s.add_argument("--bogie", default="25ANa", help="bogie preset name or TOML file (default: 25ANa)")
-    s.add_argument("--track", nargs="+", default=["hard"], help="track preset(s) or TOML file(s) (default: hard)")
+    s.add_argument("--track", nargs="+", default=None, help="track preset(s) or TOML file(s) (default: hard)")
     s.add_argument("--v0", type=float, default=defaults.V0, help=f"train speed (m/s), default {defaults.V0}")
     s.add_argument("--wheel", default=defaults.FRF_WHEEL, help="excited wheel: " + ", ".join(defaults.WHEELS) + f" (default {defaults.FRF_WHEEL})")
     s.add_argument("--fmin", type=float, default=defaults.FRF_F_MIN, help="first frequency of the FRF (Hz)")
@@ -359,7 +614,7 @@ def build_parser():
     s.add_argument("--df", type=float, default=defaults.FRF_DF, help="frequency step (Hz)")
     s.add_argument("--basis-fmax", type=float, default=defaults.BASIS_F_MAX,
                    help=f"upper end of the modal basis (Hz), default {defaults.BASIS_F_MAX:g}")
-    s.add_argument("--output", default="wheel", help="plotted: wheel, rail, relative or contact_force")
+    s.add_argument("--output", default=None, help="with --plot: wheel (default), rail, relative or contact_force")
     s.add_argument("--json", action="store_true", help="print JSON (peaks and info)")
     s.add_argument("--arrays", action="store_true", help="with --json: also the frequency and |alpha| arrays")
     s.add_argument("--plot", metavar="FILE", help="write the Fig. 8-style figure")
@@ -416,22 +671,42 @@ def main(argv=None):
     int
         Exit status: 0 on success, 2 on a ParameterError or a usage error.
     """
-    parser = build_parser()
-    args = parser.parse_args(argv)
-    if not getattr(args, "func", None):
-        parser.print_help()
-        return 2
     try:
+        parser = build_parser()
+        argv = sys.argv[1:] if argv is None else list(argv)
+        try:
+            args = parser.parse_args(argv)
+        except SystemExit as exc:  # --help, --version, or a one-line usage error
+            return exc.code if isinstance(exc.code, int) else 2
+        if not getattr(args, "func", None):
+            parser.print_help()
+            return 2
+        _refuse_repeated(parser, argv)
+        _check_args(args)
         args.func(args)
     except _ParameterError as exc:
         print(f"bogietrack: error: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:  # Ctrl-C: quietly; files are written atomically, none is left half-written
+        return 130
     except BrokenPipeError:  # output piped into e.g. `head`
         import os
 
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 0
+    except _SimulationFailed as exc:
+        print(f"bogietrack: simulation failed: {exc}", file=sys.stderr)
+        return 1
+    except Exception as exc:  # a defect: one line, never a traceback
+        msg = " ".join(str(exc).split())
+        print(f"bogietrack: internal error: {type(exc).__name__}: {msg} (please report this command line)",
+              file=sys.stderr)
+        return 1
     return 0
+
+
+class _SimulationFailed(Exception):
+    """The integration stopped early; the partial results were written, marked failed."""
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -170,6 +170,9 @@ class ModalModel:
         self.track_model = TrackModel(track, half_wheelbase=bogie.frame.half_wheelbase, v0=self.v0)
         # bending basis at Omega = 0 (3.10)
         self.bending_modes = self.bm.bending(self.basis_f_max, Omega=0.0)
+        if not self.bending_modes:
+            raise ParameterError("basis_f_max", self.basis_f_max, "the modal basis holds no bending mode "
+                                 "below it; give a higher limit (the lowest bending modes are the suspension's)")
         self.bending_assembly = self.bm.assembly
         Pb = np.array([m.mode.vector for m in self.bending_modes]).T
         if np.iscomplexobj(Pb):

@@ -45,7 +45,8 @@ import scipy.integrate
 from scipy.linalg.lapack import dposv as _dposv
 
 from ..contact import WheelRailContact
-from .._validation import ParameterError, check_number
+from .._faults import contact_fault
+from .._validation import ParameterError, check_curve, check_number, check_run, checked_function
 from ._modal_equations import RAIL_UNDER, WHEELS, ModalModel
 from ..track import DOF_NAMES
 
@@ -87,7 +88,7 @@ class Simulation:
     Examples
     --------
     >>> import bogietrack as bt
-    >>> sim = bt.System(bt.presets.bogie("25ANa"), bt.presets.track("hard")).simulation(f_max=400.0)
+    >>> sim = bt.System(bt.presets.bogie("25ANa"), bt.presets.track("hard")).simulation(basis_f_max=400.0)
     >>> res = sim.run(0.02)
     >>> res.success
     True
@@ -108,7 +109,8 @@ class Simulation:
         self.modal = mm = modal
         self.hertz, self.creep, self.parametric, self.unbalance = hertz, creep, bool(parametric), \
             bool(unbalance)
-        self.roughness, self.force = roughness, force
+        self.roughness = None if roughness is None else checked_function("roughness", roughness, 4)
+        self.force = force
         self._nonfinite_t = None
         bogie, track = mm.bogie, mm.track
         self.v0, self.Omega, self.N = mm.v0, mm.Omega, mm.N
@@ -167,12 +169,9 @@ class Simulation:
     # ------------------------------------------------------------------ set-up
     def _setup_curve(self, curve_radius, cant):
         """Curving terms: the creepage ``zeta a / (2 R_0)`` of (3.2)_5 and the load transfer."""
-        R0 = float(check_number("curve_radius", curve_radius, allow_inf=True))
-        if R0 == 0.0 or (math.isinf(R0) and R0 < 0):
-            raise ParameterError("curve_radius", R0, "non-zero (m), +inf for straight track")
-        self.curve_radius = R0
-        self.cant = check_number("cant", cant, low=0.0, high=0.25)
         mm = self.modal
+        R0, self.cant = check_curve(curve_radius, cant, self.v0, mm.track.rail_spacing, mm.bogie.cg_height)
+        self.curve_radius = R0
         a = mm.track.rail_spacing
         zeta = np.array([-1.0, 1.0, -1.0, 1.0])          # wheel0 = left (i = 2), wheel1 = right
         straight = math.isinf(R0)
@@ -460,7 +459,9 @@ class Simulation:
         """
         from ..results import SimulationResult
 
-        t_end = check_number("t_end", t_end, low=t_start, low_open=True, high=100.0)
+        ck = check_run(t_end, t_start, method, rtol, atol, n_out, max_step)
+        t_end, t_start, method, rtol, atol, n_out = (ck[k] for k in ("t_end", "t_start", "method", "rtol",
+                                                                    "atol", "n_out"))
         N = self.N
         y0 = self.static_state() if y0 is None else np.asarray(y0, dtype=float)
         if y0.shape != (2 * N,) or not np.all(np.isfinite(y0)):
@@ -490,7 +491,13 @@ class Simulation:
                 msg = f"integration failed after t = {tl:.6g} s: {sol.message}"
         else:
             msg = sol.message
-        return SimulationResult.from_solution(self, sol.t, sol.y, ok, msg, sol.nfev)
+        res = SimulationResult.from_solution(self, sol.t, sol.y, ok, msg, sol.nfev)
+        fault, note = contact_fault(res.t, res.Q, self.Q0, WHEELS)
+        if fault and res.success:
+            res.success, res.message = False, fault
+        elif note:
+            res.message = f"{res.message}; {note}"
+        return res
 
 
 class _FiniteEvent:

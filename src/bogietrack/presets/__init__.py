@@ -4,8 +4,10 @@ A parameter file is TOML.  Every number is written as an inline table
 ``{ value = ..., unit = "...", source = "..." }`` (a bare number is accepted in
 user files; a unit, when given, must match).  On load every key is checked:
 unknown key, missing key, wrong type, non-finite number, non-positive mass or
-stiffness, negative damping, a ring outside the axle, segment lengths that do
-not add up to the axle length -- each raises :class:`bogietrack.ParameterError`
+stiffness, negative damping, a number outside its physically plausible range
+(``plausible`` in the field metadata of :mod:`bogietrack.params`, with its
+source; a wheel radius given in mm is refused), a ring outside the axle, segment
+lengths that do not add up to the axle length -- each raises :class:`bogietrack.ParameterError`
 naming the key path, the value and what is allowed.
 
 Examples
@@ -20,12 +22,14 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import os
 import re
 import tomllib
 from importlib import resources
 from pathlib import Path
 
 from .._validation import ParameterError as _ParameterError
+from .._validation import check_quantity as _check_quantity
 from ..params import Bogie as _Bogie, Track as _Track
 
 __all__ = ["bogie", "track", "names", "load", "text", "sources", "dumps", "update_text", "builtin_path"]
@@ -88,13 +92,22 @@ def text(kind: str, name_or_path) -> str:
     -------
     str
     """
+    if not isinstance(name_or_path, (str, os.PathLike)):
+        raise _ParameterError(kind, name_or_path, "must be a preset name or a TOML file path")
     p = Path(str(name_or_path))
-    if p.suffix == ".toml" or p.exists():
+    looks_like_path = p.suffix == ".toml" or os.sep in str(name_or_path) or "/" in str(name_or_path)
+    if p.exists() or looks_like_path:
+        if not p.exists():
+            raise _ParameterError(f"{kind} file", str(p), "no such file")
+        if p.is_dir():
+            raise _ParameterError(f"{kind} file", str(p), "is a directory, expected a TOML file")
         try:
-            return p.read_text()
+            return p.read_text(encoding="utf-8")
         except OSError as exc:
             raise _ParameterError(f"{kind} file", str(p), f"cannot be read ({exc.strerror})") from None
-    return builtin_path(kind, str(name_or_path)).read_text()
+        except UnicodeDecodeError:
+            raise _ParameterError(f"{kind} file", str(p), "is not a UTF-8 text (TOML) file") from None
+    return builtin_path(kind, str(name_or_path)).read_text(encoding="utf-8")
 
 
 def load(kind: str, name_or_path):
@@ -170,7 +183,10 @@ def sources(kind: str, name_or_path) -> dict:
     dict
         ``{key path: (value, unit, source)}``.
     """
-    data = tomllib.loads(text(kind, name_or_path))
+    try:
+        data = tomllib.loads(text(kind, name_or_path))
+    except tomllib.TOMLDecodeError as exc:
+        raise _ParameterError(f"{kind} file {name_or_path}", "TOML", f"is not valid TOML: {exc}") from None
     out = {}
 
     def walk(node, path):
@@ -205,15 +221,7 @@ def _number(path, raw, meta):
         raw = raw["value"]
     if isinstance(raw, bool) or not isinstance(raw, (int, float)):
         raise _ParameterError(path, raw, f"must be a number in {unit}")
-    val = float(raw)
-    low, low_open, allow_inf = meta["low"], meta["low_open"], meta["inf"]
-    rng = f"{'(' if low_open else '['}{low:g}, {'inf]' if allow_inf else 'inf)'} {unit}"
-    if math.isnan(val) or (math.isinf(val) and not (allow_inf and val > 0)):
-        raise _ParameterError(path, val, f"must be finite, allowed {rng}")
-    if (val <= low) if low_open else (val < low):
-        what = "positive" if low_open else "non-negative"
-        raise _ParameterError(path, val, f"must be {what}, allowed {rng}")
-    return val
+    return _check_quantity(path, raw, meta)
 
 
 def _build(cls, data, path):

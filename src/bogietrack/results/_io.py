@@ -11,6 +11,9 @@ Every result of bogietrack is a dataclass deriving from :class:`Result`:
   package version, the full parameter set and the run settings (``meta``);
   the file is written to a temporary name and renamed, so a failed write never
   leaves a partial file;
+* a result whose computation failed (``success`` False, e.g. a simulation that
+  stopped early) keeps its partial arrays; ``success`` and ``message`` are in
+  every file, and its figures carry a red "FAILED: ..." line;
 * ``plot(target)`` -- ``target`` is ``None`` (a new pyplot figure, shown inline
   in Jupyter), a matplotlib ``Axes`` (or an array of them for multi-panel
   figures) to draw into, or a file name to write; returns the figure and never
@@ -334,6 +337,9 @@ class Result:
         else:
             raise ParameterError("target", type(target).__name__, "None, matplotlib Axes or a file path")
         self._draw(fig, axes, **options)
+        if getattr(self, "success", True) is False:  # partial results: marked in the figure too
+            fig.text(0.5, 0.995, f"FAILED: {getattr(self, 'message', '')}"[:160], ha="center", va="top",
+                     color="red", fontsize=8)
         if path is not None:
             save_figure(fig, path)
         return fig
