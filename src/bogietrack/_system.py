@@ -234,8 +234,8 @@ class System:
         cd = None
         if campbell is not None:
             cd = np.atleast_1d(check_number("campbell", campbell, low=0.0, high=1e4))
-            if cd.ndim != 1 or not 1 <= cd.size <= 1000:
-                raise ParameterError("campbell", campbell, "1 to 1000 spin values (rad/s)")
+            if cd.ndim != 1 or not 1 <= cd.size <= 201:  # each spin costs a bogie eigen-solve (~4 s)
+                raise ParameterError("campbell", f"{cd.size} spins", "1 to 201 spin values (rad/s)")
         res = modes_result(self._bogie, self._track, Omega=self._Omega, f_max=fb, torsion_f_max=ft,
                            campbell=cd, model=self.bogie_model())
         res.meta = self.meta(analysis="modes", bending_f_max_hz=fb, torsion_f_max_hz=ft,

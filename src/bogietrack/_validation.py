@@ -32,7 +32,10 @@ class ParameterError(ValueError):
         self.name = name
         self.value = value
         self.allowed = allowed
-        super().__init__(f"{name} = {value!r}: {allowed}")
+        shown = " ".join(repr(value).split())  # one line, also for arrays
+        if len(shown) > 80:
+            shown = shown[:60] + " ... " + shown[-15:]
+        super().__init__(" ".join(f"{name} = {shown}: {allowed}".split()))
 
 
 def check_number(name, value, *, low=None, high=None, low_open=False, high_open=False,

@@ -46,6 +46,7 @@ from scipy.linalg.lapack import dposv as _dposv
 
 from ..contact import WheelRailContact
 from .._faults import contact_fault
+from ..defaults import WHEELS as WHEEL_NAMES
 from .._validation import ParameterError, check_curve, check_number, check_run, checked_function
 from ._modal_equations import RAIL_UNDER, WHEELS, ModalModel
 from ..track import DOF_NAMES
@@ -492,7 +493,7 @@ class Simulation:
         else:
             msg = sol.message
         res = SimulationResult.from_solution(self, sol.t, sol.y, ok, msg, sol.nfev)
-        fault, note = contact_fault(res.t, res.Q, self.Q0, WHEELS)
+        fault, note = contact_fault(res.t, res.Q, self.Q0, WHEEL_NAMES)
         if fault and res.success:
             res.success, res.message = False, fault
         elif note:

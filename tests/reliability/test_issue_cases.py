@@ -1,0 +1,237 @@
+"""Every case reported in the reliability issue: a one-line error (exit 2, naming the
+option, its value and the allowed range), or a correct result -- never a traceback,
+a hang, a NaN or a file left behind."""
+
+import json
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import bogietrack as bt
+from bogietrack.cli import main
+
+
+def cli(capsys, *argv):
+    code = main(list(argv))
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def one_line_error(code, err, *words):
+    assert code == 2, err
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and re.match(r"bogietrack( [a-z-]+)?: error: ", lines[0]), err
+    for w in words:
+        assert w in lines[0], (w, lines[0])
+    assert "Traceback" not in err
+    return lines[0]
+
+
+@pytest.fixture
+def in_tmp(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    return tmp_path
+
+
+# ----------------------------------------------------------------------------- tracebacks before
+@pytest.mark.parametrize("argv,words", [
+    (["simulate", "--method", "Foo"], ["--method", "'Foo'", "RK45"]),
+    (["track", "--plot", "/missing/dir/x.png"], ["--plot", "/missing/dir", "does not exist"]),
+    (["track", "--plot", "fig.xyz"], ["--plot", "fig.xyz", "suffix must be one of"]),
+    (["track", "--plot", "out_noext"], ["--plot", "out_noext", "suffix"]),
+    (["modes", "--campbell", "-3"], ["--campbell", "-3", "[0, 101]"]),
+    (["modes", "--campbell", "100000"], ["--campbell", "100000", "[0, 101]"]),
+    (["identify-bogie", "--max-nfev", "0"], ["--max-nfev", "0", "[1, 10000]"]),
+    (["frf", "--fmin", "0"], ["--fmin", "0.0", "(0, 5000]"]),
+    (["frf", "--df", "0"], ["--df", "0.0", "(0, inf)"]),
+    (["frf", "--basis-fmax", "1"], ["--basis-fmax", "1.0", "[1300, 5000]"]),
+    (["frf", "--fmin", "nan"], ["--fmin", "nan"]),
+    (["frf", "--fmax", "inf"], ["--fmax", "inf"]),
+    (["identify-track", "--out", "/missing/dir"], ["--out", "/missing/dir", "does not exist"]),
+    (["simulate", "--rtol", "0"], ["--rtol", "0.0", "[1e-10, 0.001]"]),
+    (["simulate", "--rtol", "1"], ["--rtol", "1.0", "[1e-10, 0.001]"]),
+    (["simulate", "--curve-radius", "1"], ["--curve-radius", "1.0", "150 m"]),
+    (["simulate", "--curve-radius", "300"], ["--curve-radius", "300.0", "lifts the inner wheels off",
+                                             "630 m"]),
+    (["simulate", "--cant", "0.1"], ["--cant", "0.1", "only with --curve-radius"]),
+    (["modes", "--wheelset-only", "--omega", "1e9"], ["--spin", "1000000000.0", "[-10000, 10000]"]),
+    (["modes", "--omega", "1e9"], ["--spin", "1000000000.0", "[-10000, 10000]"]),
+    (["frf", "--track", "soft", "--track", "hard"], ["--track", "2 times", "give it once"]),
+    (["simulate", "--v0", "50", "--v0", "60"], ["--v0", "2 times"]),
+    (["modes", "--free"], ["--free", "only with --wheelset-only"]),
+    (["modes", "--springs", "1e6", "1e6"], ["--springs", "only with --wheelset-only"]),
+    (["modes", "--wheelset-only", "--free", "--springs", "1e6", "1e6"], ["--springs", "not with --free"]),
+    (["modes", "--wheelset-only", "--campbell", "5"], ["--campbell", "not with --wheelset-only"]),
+    (["modes", "--wheelset-only", "--track", "soft"], ["--track", "not with --wheelset-only"]),
+    (["modes", "--wheelset-only", "--torsion-fmax", "-1"], ["--torsion-fmax", "-1.0", "[1, 5000]"]),
+    (["frf", "--arrays"], ["--arrays", "only with --json"]),
+    (["frf", "--output", "rail"], ["--output", "only with --plot"]),
+    (["frf", "--output", "nonsense", "--plot", "x.png"], ["--output", "nonsense", "contact_force"]),
+    (["frf", "--wheel", "ws3/left"], ["--wheel", "ws3/left", "ws1/left"]),
+    (["track", "--track", "./nope"], ["--track", "./nope", "no such file"]),
+    (["track", "--track", "nope"], ["--track", "nope", "built-in track presets are"]),
+    (["identify-track", "soft", "--half-wheelbase", "-1"], ["--half-wheelbase", "-1.0", "[0.5, 2]"]),
+    (["identify-track", "medium"], ["names", "medium", "soft"]),
+    (["identify-bogie", "--dry-run", "--out", "b.toml"], ["--out", "not with --dry-run"]),
+    (["track", "--plot", "same.json", "--save", "same.json"], ["--plot"]),
+    (["simulate", "--t-end", "-1"], ["--t-end", "-1.0"]),
+    (["simulate", "--t-end", "1e6"], ["--t-end", "(0, 100]"]),
+    (["simulate", "--basis-fmax", "1e9"], ["--basis-fmax", "[1, 5000]"]),
+    (["frf", "--fmx", "3"], ["unrecognized arguments: --fmx 3"]),
+    (["frf", "--fmin", "abc"], ["--fmin", "invalid float value: 'abc'"]),
+])
+def test_cli_one_line_error_before_any_work(capsys, in_tmp, argv, words):
+    t0 = time.perf_counter()
+    code, out, err = cli(capsys, *argv)
+    one_line_error(code, err, *words)
+    assert out == ""
+    assert list(in_tmp.iterdir()) == [], "a refused command wrote a file"
+    assert time.perf_counter() - t0 < 5.0, "refused only after computing"
+
+
+def test_binary_file_as_track(capsys, in_tmp):
+    (in_tmp / "bin.toml").write_bytes(bytes(range(256)) * 4)
+    one_line_error(*cli(capsys, "track", "--track", "bin.toml")[::2], "--track", "bin.toml", "UTF-8")
+    (in_tmp / "bin").write_bytes(b"\xff\xfe\x00garbage")
+    one_line_error(*cli(capsys, "track", "--track", "./bin")[::2], "--track", "UTF-8")
+
+
+def test_modes_plot_into_an_existing_file_refused_first(capsys, in_tmp):
+    (in_tmp / "EXISTING_FILE").write_text("keep me")
+    t0 = time.perf_counter()
+    one_line_error(*cli(capsys, "modes", "--plot", "EXISTING_FILE")[::2], "--plot", "not a directory")
+    assert time.perf_counter() - t0 < 5.0
+    assert (in_tmp / "EXISTING_FILE").read_text() == "keep me"
+
+
+def test_wheel_radius_in_mm_refused(capsys, in_tmp):
+    text = bt.presets.text("bogie", "25ANa").replace(
+        'radius = { value = 0.46, unit = "m"', 'radius = { value = 460.0, unit = "m"')
+    (in_tmp / "mm.toml").write_text(text)
+    line = one_line_error(*cli(capsys, "simulate", "--bogie", "mm.toml")[::2], "bogie.wheel.radius", "460.0",
+                          "[0.15, 0.65] m", "in mm", "EN 13715")
+    assert "source" in line
+
+
+def test_identify_track_refusal_leaves_presets_intact(capsys, in_tmp):
+    before = {n: bt.presets.text("track", n) for n in bt.presets.names("track")}
+    one_line_error(*cli(capsys, "identify-track", "soft", "--half-wheelbase", "-1", "--out",
+                        str(Path(bt.presets.__file__).parent))[::2], "--half-wheelbase")
+    assert {n: bt.presets.text("track", n) for n in bt.presets.names("track")} == before
+    for n in bt.presets.names("track"):  # still load
+        bt.presets.track(n)
+
+
+def test_frf_multi_track_refused_before_the_figure(capsys, in_tmp):
+    one_line_error(*cli(capsys, "frf", "--track", "soft", "hard", "--plot", "multi.png", "--save",
+                        "multi.json")[::2], "--save", "one track at a time")
+    assert not (in_tmp / "multi.png").exists() and not (in_tmp / "multi.json").exists()
+
+
+def test_track_json_with_bad_plot_prints_nothing(capsys, in_tmp):
+    code, out, err = cli(capsys, "track", "--json", "--plot", "/missing/x.png")
+    one_line_error(code, err, "--plot")
+    assert out == ""
+
+
+def test_ctrl_c_exits_quietly_with_130(tmp_path):
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
+    p = subprocess.Popen([sys.executable, "-m", "bogietrack.cli", "simulate", "--t-end", "5", "--save",
+                          str(tmp_path / "x.npz")], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                         text=True, env=env)
+    time.sleep(4.0)
+    p.send_signal(signal.SIGINT)
+    out, err = p.communicate(timeout=60)
+    assert p.returncode == 130, (p.returncode, err)
+    assert "Traceback" not in err and err.strip() == ""
+    assert list(tmp_path.iterdir()) == [], "an interrupted run left a file"
+
+
+# ----------------------------------------------------------------------------- API
+@pytest.mark.parametrize("call,words", [
+    (lambda s: s.frf(freqs=[0, 1]), ["freqs", "0.0", "(0, inf)"]),
+    (lambda s: s.frf(f_max=1.0), ["f_max", "not an option of System.frf", "basis_f_max"]),
+    (lambda s: s.frf([10.0, 500.0], basis_f_max=300.0), ["basis_f_max", "[500, 5000]"]),
+    (lambda s: s.frf([1.0], basis_f_max=2.0), ["basis_f_max", "no bending mode"]),
+    (lambda s: s.simulate(0.01, basis_f_max=300.0, run={"n_out": 0}), ["n_out", "0", "[2, 10000000]"]),
+    (lambda s: s.simulate(0.01, basis_f_max=300.0, run={"rtol": "tight"}), ["rtol", "'tight'", "real number"]),
+    (lambda s: s.simulate(0.01, basis_f_max=300.0, run={"method": "Euler"}), ["method", "'Euler'", "RK45"]),
+    (lambda s: s.simulate(0.01, basis_f_max=300.0, run={"rtol": 0.0}), ["rtol", "[1e-10, 0.001]"]),
+    (lambda s: s.simulate(0.01, basis_f_max=300.0, run={"step": 1}), ["step", "not an option"]),
+    (lambda s: s.simulate(0.01, basis_f_max=300.0, curve_radius=1.0), ["curve_radius", "150 m"]),
+    (lambda s: s.simulate(0.01, basis_f_max=300.0, cant=0.1), ["cant", "only on a curve"]),
+    (lambda s: s.simulation(f_max=400.0), ["f_max", "not an option of System.simulation"]),
+    (lambda s: s.modes(campbell=np.linspace(0, 250, 100000)), ["campbell", "100000 spins", "1 to 201"]),
+])
+def test_api_one_line_error(small_system, call, words):
+    with pytest.raises(bt.ParameterError) as ei:
+        call(small_system)
+    msg = str(ei.value)
+    assert "\n" not in msg
+    for w in words:
+        assert w in msg, (w, msg)
+
+
+def test_implausible_parameters_built_in_python_refused(bogie, hard):
+    import dataclasses
+
+    big = dataclasses.replace(bogie, wheel=dataclasses.replace(bogie.wheel, radius=460.0))
+    with pytest.raises(bt.ParameterError, match=r"bogie\.wheel\.radius = 460\.0.*plausible"):
+        bt.System(big, hard)
+    neg = dataclasses.replace(hard, coupling=dataclasses.replace(hard.coupling, k_cy=-1.0))
+    with pytest.raises(bt.ParameterError, match=r"track\.coupling\.k_cy = -1\.0"):
+        bt.System(bogie, neg)
+
+
+def test_nan_roughness_named_as_roughness(small_system):
+    sim = small_system.simulation(basis_f_max=300.0, roughness=lambda t: [0.0, np.nan, 0.0, 0.0])
+    with pytest.raises(bt.ParameterError, match=r"roughness\(t = .*\).*4 finite numbers"):
+        sim.run(0.002)
+
+
+def test_lost_contact_on_every_wheel_is_a_marked_failure(small_system, tmp_path):
+    """A force lifting the bogie off the rails: the run is marked failed with the time and cause,
+    the partial arrays kept, and the mark is in the JSON, the .npz and the figure."""
+    sim = small_system.simulation(basis_f_max=300.0, parametric=False, unbalance=False,
+                                  force=lambda t: {f"ws{i}/u@wheel{j}": -2e5 * min(t / 0.002, 1.0)
+                                                   for i in (1, 2) for j in (0, 1)})
+    res = sim.run(0.01)
+    assert not res.success and "contact lost on every wheel at t = " in res.message, res.message
+    assert res.t.size > 2 and np.all(np.isfinite(res.Q))
+    res.save(tmp_path / "fail.json")
+    res.save(tmp_path / "fail.npz")
+    d = json.loads((tmp_path / "fail.json").read_text())
+    assert d["success"] is False and "contact lost" in d["message"]
+    assert bt.load(tmp_path / "fail.npz").success is False
+    fig = res.plot(tmp_path / "fail.png")
+    assert any(t.get_text().startswith("FAILED: contact lost") for t in fig.texts)
+
+
+def test_lift_off_of_some_wheels_is_reported(small_system):
+    sim = small_system.simulation(basis_f_max=300.0, parametric=False, unbalance=False,
+                                  force=lambda t: {"ws1/u@wheel0": -2e5 * min(t / 0.002, 1.0)})
+    res = sim.run(0.01)
+    if np.any(res.Q[0] <= 0):
+        assert "lift-off" in res.message and "ws1/left" in res.message
+    assert res.success
+
+
+def test_strict_json_everywhere(capsys):
+    """--json output parses with NaN and Infinity refused."""
+    def refuse(c):
+        raise ValueError(c)
+
+    code, out, err = cli(capsys, "simulate", "--t-end", "0.005", "--basis-fmax", "300", "--json")
+    assert code == 0, err
+    d = json.loads(out, parse_constant=refuse)
+    assert d["success"] is True
+    code, out, err = cli(capsys, "modes", "--wheelset-only", "--json")
+    assert code == 0, err
+    json.loads(out, parse_constant=refuse)
