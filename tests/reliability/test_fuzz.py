@@ -1,0 +1,308 @@
+"""Fuzz of the TOML loaders and of every CLI command's options (hypothesis).
+
+The default run tries a fast subset; ``pytest -m slow tests/reliability`` tries a
+few thousand inputs.  Every input must end in a result (the loaders: a Bogie or
+Track whose every number is in range; the CLI: the analysis started with sane
+arguments, or exit 0 for the listing commands) or in the one-line
+``ParameterError`` (exit 2) -- never an exception of another kind, a traceback,
+a multi-line message, a hang, a file written by a refused command.
+
+The CLI fuzz replaces the analyses by a stub that records its arguments and stops
+(``Reached``): it checks the argument checks, which run before any computation;
+the analyses themselves are tested elsewhere.
+"""
+
+import collections
+import math
+import re
+import signal
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import bogietrack as bt
+from bogietrack.cli import main
+
+FAST = dict(max_examples=120, deadline=None, suppress_health_check=list(HealthCheck))
+SLOW = dict(max_examples=3000, deadline=None, suppress_health_check=list(HealthCheck))
+TALLY = collections.Counter()
+ONE_LINE = re.compile(r"^bogietrack( [a-z-]+)?: error: .+$")
+
+
+class Reached(BaseException):
+    """The analysis was called: every argument check passed."""
+
+
+class Hang(BaseException):
+    pass
+
+
+def _alarm(signum, frame):
+    raise Hang()
+
+
+@pytest.fixture(scope="module", autouse=True)
+def report():
+    yield
+    if TALLY:
+        print("\nreliability fuzz:", dict(sorted(TALLY.items())))
+
+
+# ----------------------------------------------------------------------------- TOML loaders
+NUM_LINE = re.compile(r"value = ([^,]+),")
+TOKENS = st.one_of(
+    st.floats(allow_nan=True, allow_infinity=True).map(
+        lambda x: "nan" if math.isnan(x) else ("inf" if x == math.inf else "-inf" if x == -math.inf else repr(x))),
+    st.integers(-10**20, 10**20).map(str),
+    st.sampled_from(["true", '"abc"', "[1, 2]", "{}", "1e400", "-0.0", "0", '""', "1_000", "0x10", "1979-05-27"]))
+
+
+@st.composite
+def mutated_preset(draw):
+    kind = draw(st.sampled_from(["bogie", "track"]))
+    name = draw(st.sampled_from(bt.presets.names(kind)))
+    lines = bt.presets.text(kind, name).splitlines()
+    for _ in range(draw(st.integers(1, 3))):
+        op = draw(st.sampled_from(["value", "value", "scale", "delete", "duplicate", "unknown", "unit",
+                                   "truncate", "bytes", "kind"]))
+        i = draw(st.integers(0, len(lines) - 1))
+        num = [k for k, ln in enumerate(lines) if NUM_LINE.search(ln)]
+        if op in ("value", "scale", "unit") and num:
+            i = draw(st.sampled_from(num))
+        ln = lines[i]
+        if op == "value" and NUM_LINE.search(ln):
+            lines[i] = NUM_LINE.sub(f"value = {draw(TOKENS)},", ln, count=1)
+        elif op == "scale" and NUM_LINE.search(ln):
+            v = NUM_LINE.search(ln).group(1)
+            f = draw(st.sampled_from([1e3, 1e-3, -1.0, 1e6, 10.0, 0.1]))
+            try:
+                lines[i] = NUM_LINE.sub(f"value = {float(v) * f!r},", ln, count=1).replace("value = inf,", "value = inf,")
+            except ValueError:
+                pass
+        elif op == "delete":
+            del lines[i]
+        elif op == "duplicate":
+            lines.insert(i, ln)
+        elif op == "unknown":
+            lines.insert(i, draw(st.sampled_from(["foo = 1", "mass = 3", "[extra]", "[[wheelset.rings]]",
+                                                  "kind = 5", "name = 3"])))
+        elif op == "unit":
+            lines[i] = re.sub(r'unit = "[^"]*"', f'unit = "{draw(st.sampled_from(["mm", "", "kg", "N/mm"]))}"', ln)
+        elif op == "truncate":
+            text = "\n".join(lines)
+            return kind, text[:draw(st.integers(0, len(text)))].encode()
+        elif op == "bytes":
+            return kind, draw(st.binary(min_size=0, max_size=200))
+        elif op == "kind":
+            lines = [f'kind = "{"track" if kind == "bogie" else "bogie"}"' if x.startswith("kind =") else x
+                     for x in lines]
+    return kind, ("\n".join(lines) + "\n").encode()
+
+
+def _check_loader(tmp_path, kind, data):
+    p = tmp_path / "fuzz.toml"
+    p.write_bytes(data)
+    signal.signal(signal.SIGALRM, _alarm)
+    signal.alarm(20)
+    try:
+        obj = bt.presets.load(kind, p)
+    except bt.ParameterError as exc:
+        assert "\n" not in str(exc)
+        TALLY["toml: ParameterError"] += 1
+        return
+    except Hang:
+        TALLY["toml: HANG"] += 1
+        raise AssertionError("loader hang")
+    except Exception as exc:  # noqa: BLE001  any other exception is a defect
+        TALLY["toml: other exception"] += 1
+        raise AssertionError(f"{type(exc).__name__}: {exc}") from exc
+    finally:
+        signal.alarm(0)
+    # accepted: every number in its allowed and plausible range, and a System takes it
+    from bogietrack.params import Bogie, Track
+
+    assert isinstance(obj, Bogie if kind == "bogie" else Track)
+    TALLY["toml: loaded"] += 1
+    if kind == "bogie":
+        bt.System(obj, bt.presets.track("hard"))
+    else:
+        bt.System(bt.presets.bogie("25ANa"), obj)
+
+
+@settings(**FAST)
+@given(case=mutated_preset())
+def test_fuzz_toml_loader(tmp_path, case):
+    _check_loader(tmp_path, *case)
+
+
+@pytest.mark.slow
+@settings(**SLOW)
+@given(case=mutated_preset())
+def test_fuzz_toml_loader_slow(tmp_path, case):
+    _check_loader(tmp_path, *case)
+
+
+# ----------------------------------------------------------------------------- CLI options
+FLOAT = st.one_of(
+    st.floats(allow_nan=True, allow_infinity=True).map(repr),
+    st.floats(-1e4, 1e4).map(lambda x: f"{x:g}"),
+    st.sampled_from(["0", "-1", "1e400", "abc", "", "1,5", "nan", "-inf", "1e-300", "0x10"]))
+INT = st.one_of(st.integers(-10**6, 10**6).map(str), st.sampled_from(["0", "1", "2", "11", "1.5", "x", ""]))
+PATH_OUT = st.sampled_from(["out.png", "out.json", "out.npz", "out", "/missing/x.png", "d", "out.xyz", "",
+                            "out.toml", "out.pdf", "existing.png", "d/out.png", "x.md"])
+PRESET_T = st.sampled_from(["hard", "soft", "very_hard", "nope", "./nope", "bin.toml", "bad.toml", "none", "",
+                            "d", "25ANa"])
+PRESET_B = st.sampled_from(["25ANa", "nope", "./nope", "bin.toml", "mm.toml", "hard", ""])
+WHEEL = st.sampled_from(["ws1/left", "ws1/right", "ws2/left", "ws2/right", "ws3/left", "", "left"])
+
+SPEC = {
+    "presets": {"--json": None},
+    "preset": {},
+    "track": {"--track": PRESET_T, "--bogie": PRESET_B, "--json": None, "--plot": PATH_OUT, "--save": PATH_OUT},
+    "tracks": {"--bogie": PRESET_B, "--json": None, "--plot": PATH_OUT, "--save": PATH_OUT},
+    "identify-track": {"--out": st.sampled_from(["d", "/missing/dir", "existing.png", ".", ""]),
+                       "--half-wheelbase": FLOAT, "--json": None},
+    "modes": {"--bogie": PRESET_B, "--track": PRESET_T, "--v0": FLOAT, "--spin": FLOAT, "--omega": FLOAT,
+              "--bending-fmax": FLOAT, "--fmax": FLOAT, "--torsion-fmax": FLOAT, "--campbell": INT,
+              "--wheelset-only": None, "--free": None, "--springs": st.tuples(FLOAT, FLOAT), "--json": None,
+              "--plot": PATH_OUT, "--save": PATH_OUT},
+    "frf": {"--bogie": PRESET_B, "--track": st.lists(PRESET_T, min_size=1, max_size=3), "--v0": FLOAT,
+            "--wheel": WHEEL, "--fmin": FLOAT, "--fmax": FLOAT, "--df": FLOAT, "--basis-fmax": FLOAT,
+            "--output": st.sampled_from(["wheel", "rail", "relative", "contact_force", "x"]), "--json": None,
+            "--arrays": None, "--plot": PATH_OUT, "--save": PATH_OUT},
+    "simulate": {"--bogie": PRESET_B, "--track": PRESET_T, "--v0": FLOAT, "--t-end": FLOAT, "--basis-fmax": FLOAT,
+                 "--hertz": st.sampled_from(["nonlinear", "linear", "x"]),
+                 "--creep": st.sampled_from(["nonlinear", "linear", "none", "x"]), "--curve-radius": FLOAT,
+                 "--cant": FLOAT, "--no-parametric": None, "--no-unbalance": None,
+                 "--method": st.sampled_from(["RK45", "DOP853", "Radau", "BDF", "LSODA", "RK23", "Euler", ""]),
+                 "--rtol": FLOAT, "--json": None, "--plot": PATH_OUT, "--save": PATH_OUT},
+    "identify-bogie": {"--bogie": PRESET_B, "--track": PRESET_T, "--spin": FLOAT, "--max-nfev": INT,
+                       "--out": PATH_OUT, "--table": PATH_OUT, "--dry-run": None, "--json": None},
+}
+
+
+@st.composite
+def argv(draw):
+    cmd = draw(st.sampled_from(sorted(SPEC)))
+    if cmd == "preset":
+        return ["preset", "show", draw(st.one_of(PRESET_T, PRESET_B))] + draw(
+            st.sampled_from([[], ["--kind", "bogie"], ["--kind", "track"], ["--kind", "x"]]))
+    out = [cmd]
+    if cmd == "tracks":
+        out += draw(st.lists(PRESET_T, max_size=3))
+    if cmd == "identify-track":
+        out += draw(st.lists(st.sampled_from(["soft", "hard", "very_hard", "medium"]), max_size=2))
+    spec = SPEC[cmd]
+    for opt in draw(st.lists(st.sampled_from(sorted(spec)), max_size=6)):  # with repeats
+        strat = spec[opt]
+        if strat is None:
+            out.append(opt)
+            continue
+        v = draw(strat)
+        vals = list(v) if isinstance(v, (list, tuple)) else [v]
+        if len(vals) == 1 and draw(st.booleans()):
+            out.append(f"{opt}={vals[0]}")
+        else:
+            out += [opt] + vals
+    return out
+
+
+def _stub(name, record):
+    def f(*a, **kw):
+        record.append((name, a, kw))
+        raise Reached()
+    return f
+
+
+@pytest.fixture
+def cli_env(tmp_path_factory, monkeypatch):
+    d = tmp_path_factory.mktemp("cli")
+    (d / "d").mkdir()
+    (d / "existing.png").write_text("x")
+    (d / "bin.toml").write_bytes(bytes(range(256)))
+    (d / "bad.toml").write_text("kind = 'track'\nname = 3\n")
+    (d / "mm.toml").write_text(bt.presets.text("bogie", "25ANa").replace(
+        'radius = { value = 0.46, unit = "m"', 'radius = { value = 460.0, unit = "m"'))
+    monkeypatch.chdir(d)
+    record = []
+    for m in ("track_receptance", "modes", "wheelset_modes", "frf", "simulate"):
+        monkeypatch.setattr(bt.System, m, _stub(m, record))
+    monkeypatch.setattr(bt.track, "identify_track", _stub("identify_track", record))
+    monkeypatch.setattr(bt.bogie, "identify_bogie", _stub("identify_bogie", record))
+    return d, record
+
+
+def _sane_call(name, a, kw):
+    """Independent check that an accepted command passes sane numbers to the analysis."""
+    def finite(x):
+        return isinstance(x, (int, float)) and math.isfinite(x)
+
+    if a and isinstance(a[0], bt.System):
+        s = a[0]
+        assert 0 < s.v0 <= 120 and abs(s.Omega) <= 1e4
+    if name == "frf":
+        import numpy as np
+
+        f = np.asarray(a[1])
+        assert f.size >= 1 and np.all(np.isfinite(f)) and np.all(f > 0)
+        assert kw["basis_f_max"] >= f.max() and finite(kw["basis_f_max"])
+    if name == "simulate":
+        assert 0 < a[1] <= 100 and 1e-10 <= kw["run"]["rtol"] <= 1e-3
+        R = kw.get("curve_radius", math.inf)
+        assert R == math.inf or abs(R) >= 150
+    if name == "modes":
+        assert 1 <= kw["bending_f_max"] <= 2000 and 1 <= kw["torsion_f_max"] <= 5000
+        cd = kw.get("campbell")
+        assert cd is None or 2 <= len(cd) <= 101
+    if name == "identify_bogie":
+        assert 1 <= kw["max_nfev"] <= 10_000
+
+
+def _check_cli(capsys, env, args):
+    d, record = env
+    before = sorted(p.name for p in d.rglob("*"))
+    record.clear()
+    signal.signal(signal.SIGALRM, _alarm)
+    signal.alarm(30)
+    try:
+        code = main(args)
+    except Reached:
+        code = "reached"
+    except Hang:
+        TALLY["cli: HANG"] += 1
+        raise AssertionError(f"hang: {args}")
+    finally:
+        signal.alarm(0)
+    out, err = capsys.readouterr()
+    assert "Traceback" not in err, (args, err)
+    assert "internal error" not in err, (args, err)
+    if code == "reached":
+        TALLY["cli: analysis started"] += 1
+        _sane_call(*record[0])
+    elif code == 2:
+        TALLY["cli: exit 2, one line"] += 1
+        lines = err.strip().splitlines()
+        assert len(lines) == 1 and ONE_LINE.match(lines[0]), (args, err)
+        assert out == "", (args, out)
+    elif code == 0:
+        TALLY["cli: exit 0"] += 1
+        assert args[0] in ("presets", "preset") or "--help" in args, (args, out, err)
+        assert out.strip(), args
+    else:
+        TALLY[f"cli: exit {code}"] += 1
+        raise AssertionError(f"exit {code}: {args}: {err}")
+    assert sorted(p.name for p in d.rglob("*")) == before, f"files written by {args}"
+
+
+@settings(**FAST)
+@given(args=argv())
+def test_fuzz_cli_options(capsys, cli_env, args):
+    _check_cli(capsys, cli_env, args)
+
+
+@pytest.mark.slow
+@settings(**SLOW)
+@given(args=argv())
+def test_fuzz_cli_options_slow(capsys, cli_env, args):
+    _check_cli(capsys, cli_env, args)
