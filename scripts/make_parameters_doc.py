@@ -6,6 +6,7 @@ Run: python scripts/make_parameters_doc.py   (tests/test_docs.py checks it is up
 from pathlib import Path
 
 from bogietrack import presets
+from bogietrack.params import quantity_fields
 
 
 def render() -> str:
@@ -23,7 +24,29 @@ def render() -> str:
             for path, (value, unit, source) in presets.sources(kind, name).items():
                 out.append(f"| `{path}` | {value:.6g} | {unit} | {source} |")
             out.append("")
+    out += ["## Allowed and plausible ranges", "",
+            "Every number of a preset (and of a `Bogie`/`Track` built in Python, checked by",
+            "`bogietrack.System`) must lie in its allowed range and in its physically plausible",
+            "range; outside, loading refuses it with a one-line `ParameterError` naming the key,",
+            "the value, the range and its source. The ranges are the field metadata of",
+            "`src/bogietrack/params.py` (`plausible`, `plausible_source`).", "",
+            "| field | unit | allowed | plausible | source of the plausible range |", "|---|---|---|---|---|"]
+    for cls in _classes():
+        for f in quantity_fields(cls):
+            m = f.metadata
+            allowed = f"{'(' if m['low_open'] else '['}{m['low']:g}, {'inf]' if m['inf'] else 'inf)'}"
+            lo, hi = m["plausible"]
+            plaus = f"[{lo:g}, {hi:g}]" + (" or inf" if m["inf"] else "")
+            out.append(f"| `{cls.__name__}.{f.name}` | {m['unit']} | {allowed} | {plaus} | "
+                       f"{m['plausible_source']} |")
+    out.append("")
     return "\n".join(out)
+
+
+def _classes():
+    from bogietrack import params
+
+    return [getattr(params, n) for n in params.__all__ if isinstance(getattr(params, n), type)]
 
 
 if __name__ == "__main__":

@@ -12,6 +12,12 @@ from ._validation import ParameterError
 __all__ = ["atomic_write", "atomic_write_text"]
 
 
+def _umask():
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
 def atomic_write(path, write):
     """Write ``path`` through a temporary file, then rename it into place.
 
@@ -35,6 +41,7 @@ def atomic_write(path, write):
     try:
         with os.fdopen(fd, "wb") as fh:
             write(fh)
+        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; give the permissions open() would
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)

@@ -422,8 +422,10 @@ def _cmd_modes(args):
     print("lateral track (3.6)_1 Hz: " + ", ".join(f"{f:.2f}" for f in d["lateral_track_hz"]))
     print("lateral bogie (3.6)_2 Hz: " + ", ".join(f"{f:.2f}" for f in d["lateral_bogie_hz"]))
     if args.plot:
-        for f in (files if isinstance(files, list) else [args.plot]):
-            print(f"figure written to {getattr(f, 'filename', f)}")
+        if isinstance(files, list):  # a directory: one file per figure
+            print(f"{len(files)} figures written to {args.plot}")
+        else:
+            print(f"figure written to {args.plot}")
 
 
 def _cmd_frf(args):
@@ -437,11 +439,17 @@ def _cmd_frf(args):
     out = []
     for name in args.track:
         sysm = System(bg, presets.track(name), v0=args.v0)
-        freqs = np.arange(args.fmin, args.fmax + 0.5 * args.df, args.df)
+        # fmin, fmin + df, ... up to fmax, never beyond it
+        freqs = args.fmin + args.df * np.arange(int(np.floor((args.fmax - args.fmin) / args.df + 1e-9)) + 1)
         res = sysm.frf(freqs, wheel=args.wheel, basis_f_max=args.basis_fmax)
         out.append(res)
         if args.plot:
-            fig = res.plot(ax=None if fig is None else fig.axes[0], output=args.output)
+            if fig is None:  # one Axes for every track, drawn without pyplot
+                from matplotlib.figure import Figure
+
+                fig = Figure(figsize=res.panels[2])
+                fig.subplots()
+            res.plot(fig.axes[0], output=args.output)
     if args.plot:
         from .results import save_figure
 

@@ -41,25 +41,27 @@ def _nonneg(unit, doc="", p=None, **kw):
     return _q(unit, 0.0, False, False, doc, p, **kw)
 
 
-# Sources of the plausible ranges (every quantity field names one).
-_STEEL = "[SRC] steels: E 190-215 GPa, G 75-82 GPa, rho 7750-7900 kg/m^3, nu 0.27-0.30 (EN 13261 axle steels); widened"
-_AXLE = "[SRC] EN 13103/13104 axles: seat and body diameters 120-240 mm, journal centres 2.0-2.2 m for 1435 mm gauge; widened for 1000-1676 mm gauges"
+# Sources of the plausible ranges (every quantity field names one).  [EST]: an engineering range,
+# deliberately wide (a decade or more around the typical values named), meant to catch unit slips
+# and typing errors, not to judge a design.
+_STEEL = "[EST] steels: E 190-215 GPa, G 75-82 GPa, rho 7750-7900 kg/m^3, nu 0.27-0.30 (EN 13261 axle steels); widened"
+_AXLE = "[EST] EN 13103/13104 axles: seat and body diameters 120-240 mm, journal centres 2.0-2.2 m for 1435 mm gauge; widened for 1000-1676 mm gauges"
 _RING = ("[EST] wheels 250-500 kg, brake disks 60-150 kg (EN 13262 monobloc wheels of 330-1250 mm, "
          "UIC 541-3 disks); inertias m r^2/4..m r^2/2 of those; widened")
 _MEMBRANE = "[EST] wheel-web and disk-hub stiffnesses of 1e6-1e11 (the paper's identified 2e7-1e9), inf for a rigid fit"
-_UNB = ("[SRC] EN 13262 / EN 13260 residual static unbalance <= 75-125 g m (0.2-0.4 mm on a 350 kg wheel); the paper "
+_UNB = ("[EST] EN 13262 / EN 13260 residual static unbalance <= 75-125 g m (0.2-0.4 mm on a 350 kg wheel); the paper "
         "uses 1.15-1.33 mm; 10 mm is a gross defect")
 _PHASE = "[DER] an angle: one turn"
 _BOX = "[EST] axle-box housings 50-300 kg, rotating bearing parts 0-5 kg m^2"
 _VOIGT = "[EST] Voigt coefficient: 1e-3 s is 31 % of critical damping at 100 Hz, far above steel (0.1-1 %)"
-_SUSP = ("[SRC] primary/secondary suspensions of passenger and freight bogies 0.1-50 MN/m, dampers up to "
+_SUSP = ("[EST] primary/secondary suspensions of passenger and freight bogies 0.1-50 MN/m, dampers up to "
          "~200 kN s/m (Iwnicki, Handbook of Railway Vehicle Dynamics, ch. 4; Manchester benchmarks); widened")
-_FRAME = ("[SRC] bogie frames 1-5 t with inertias 500-5000 kg m^2, wheelbases 2b = 1.8-3.0 m, secondary "
+_FRAME = ("[EST] bogie frames 1-5 t with inertias 500-5000 kg m^2, wheelbases 2b = 1.8-3.0 m, secondary "
           "half spans 0.5-1.1 m (Iwnicki, ch. 3); widened")
-_WHEEL_R = "[SRC] EN 13715 / EN 13262: wheel diameters 330-1250 mm (r0 0.165-0.625 m); given in mm it is refused"
-_PROFILE = ("[SRC] EN 13715 profiles: tread width 135-140 mm, cone 1:40-1:10 (0.025-0.1 rad), worn treads "
+_WHEEL_R = "[EST] EN 13715 / EN 13262: wheel diameters 330-1250 mm (r0 0.165-0.625 m); given in mm it is refused"
+_PROFILE = ("[EST] EN 13715 profiles: tread width 135-140 mm, cone 1:40-1:10 (0.025-0.1 rad), worn treads "
             "transverse radii of 0.1-1 m or more; widened")
-_LOAD = "[SRC] axle loads 2-40 t (EN 15528 line categories up to 25 t, heavy haul 40 t): wheel load 5-200 kN"
+_LOAD = "[EST] axle loads 2-40 t (EN 15528 line categories up to 25 t, heavy haul 40 t): wheel load 5-200 kN"
 _CG = "[EST] centre of gravity of the carried mass 0.3-3 m above the rails (UIC 505 gauge height 4.65 m)"
 _CUSHION_M = ("[EST] lumped masses of the cushion model: the identified presets hold 25-520 kg; 0.1 kg-10 t "
               "covers any track within two decades")
@@ -67,14 +69,14 @@ _CUSHION_K = "[EST] cushion stiffnesses: the identified presets hold 2e8-3e9 N/m
 _CUSHION_D = "[EST] cushion dampings: the identified presets hold 0-4e5 N s/m; up to 1e8 N s/m"
 _ROLL = "[DER] rail roll inertia rho I l_s and pad roll stiffness k w^2/12 of 33-72 kg/m rails; two decades either side"
 _COUPLING = "[EST] coupling springs: the identified presets hold 5e5-1e7 N/m and 7e4 N m/rad; up to 1e10"
-_RAIL = ("[SRC] EN 13674-1 rails 33-72 kg/m (A 4.3e-3-9.3e-3 m^2, I_y 3e-6-4e-5 m^4, I_z 5e-7-7e-6 m^4), "
+_RAIL = ("[EST] around the 60E1 data of parameters.md (shared); EN 13674-1 rails 33-72 kg/m (A 4.3e-3-9.3e-3 m^2, I_y 3e-6-4e-5 m^4, I_z 5e-7-7e-6 m^4), "
          "crown radii 80-600 mm; widened")
-_KAPPA = "[SRC] Timoshenko shear coefficients of rail sections 0.3-0.6 (Cowper); widened to 0.1-1"
-_SUPPORT = ("[SRC] pads 50-1500 MN/m, pad damping 15-75 kN s/m, half sleepers 35-170 kg, ballast 20-500 MN/m "
+_KAPPA = "[EST] Timoshenko shear coefficients of rail sections 0.3-0.6 (Cowper); widened to 0.1-1"
+_SUPPORT = ("[EST] widened from parameters.md (shared): pads 50-1500 MN/m, pad damping 15-75 kN s/m, half sleepers 35-170 kg, ballast 20-500 MN/m "
             "per rail seat (Knothe and Grassie 1993; Esveld, Modern Railway Track); widened")
-_TRACK = ("[SRC] sleeper spacings 0.5-0.75 m, contact-point spacing gauge + ~70 mm for 1000-1676 mm gauges, "
+_TRACK = ("[EST] sleeper spacings 0.5-0.75 m, contact-point spacing gauge + ~70 mm for 1000-1676 mm gauges, "
           "static track stiffness per wheel 20-300 kN/mm (Esveld, Modern Railway Track); widened")
-_MU = "[SRC] wheel-rail friction 0.05 (leaves, wet) to 0.6 (dry, sanded) (Iwnicki, ch. 7); widened to 0.01-1"
+_MU = "[EST] wheel-rail friction 0.05 (leaves, wet) to 0.6 (dry, sanded) (Iwnicki, ch. 7); widened to 0.01-1"
 _S0 = "[DER] radius of inertia about the rail foot of 33-72 kg/m rails, 0.06-0.12 m; widened"
 
 

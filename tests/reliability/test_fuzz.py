@@ -27,7 +27,7 @@ from bogietrack.cli import main
 FAST = dict(max_examples=120, deadline=None, suppress_health_check=list(HealthCheck))
 SLOW = dict(max_examples=3000, deadline=None, suppress_health_check=list(HealthCheck))
 TALLY = collections.Counter()
-ONE_LINE = re.compile(r"^bogietrack( [a-z-]+)?: error: .+$")
+ONE_LINE = re.compile(r"^bogietrack( [a-z-]+)*: error: .+$")
 
 
 class Reached(BaseException):

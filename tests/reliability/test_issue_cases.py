@@ -27,7 +27,7 @@ def cli(capsys, *argv):
 def one_line_error(code, err, *words):
     assert code == 2, err
     lines = err.strip().splitlines()
-    assert len(lines) == 1 and re.match(r"bogietrack( [a-z-]+)?: error: ", lines[0]), err
+    assert len(lines) == 1 and re.match(r"bogietrack( [a-z-]+)*: error: ", lines[0]), err
     for w in words:
         assert w in lines[0], (w, lines[0])
     assert "Traceback" not in err
@@ -235,3 +235,40 @@ def test_strict_json_everywhere(capsys):
     code, out, err = cli(capsys, "modes", "--wheelset-only", "--json")
     assert code == 0, err
     json.loads(out, parse_constant=refuse)
+
+
+def test_frf_several_tracks_in_one_figure(capsys, in_tmp):
+    code, out, err = cli(capsys, "frf", "--track", "soft", "hard", "--fmax", "100", "--df", "5",
+                         "--basis-fmax", "100", "--plot", "multi.png")
+    assert code == 0, err
+    assert (in_tmp / "multi.png").stat().st_size > 1000
+    assert "figure written to multi.png" in out
+
+
+def test_written_files_have_the_usual_permissions(small_system, tmp_path):
+    res = small_system.frf([10.0, 20.0], basis_f_max=300.0)
+    mask = os.umask(0)
+    os.umask(mask)
+    p = res.save(tmp_path / "r.json")
+    assert p.stat().st_mode & 0o777 == 0o666 & ~mask
+    assert [q.name for q in tmp_path.iterdir()] == ["r.json"]  # no temporary file left
+
+
+@pytest.mark.parametrize("content,words", [
+    (b"", "not a readable bogietrack result"),
+    (b'{"a": 1}', "not a bogietrack result file"),
+    (b'{"bogietrack": {"format": {"name": "bogietrack-result", "version": 99}, "kind": "frf"}}', "newer"),
+])
+def test_readers_refuse_truncated_foreign_newer(tmp_path, content, words):
+    p = tmp_path / "x.json"
+    p.write_bytes(content)
+    with pytest.raises(bt.ParameterError, match=words):
+        bt.load(p)
+
+
+def test_truncated_npz_refused(small_system, tmp_path):
+    p = small_system.frf([10.0, 20.0], basis_f_max=300.0).save(tmp_path / "r.npz")
+    data = p.read_bytes()
+    p.write_bytes(data[: len(data) // 2])
+    with pytest.raises(bt.ParameterError, match="not a readable bogietrack result"):
+        bt.load(p)
