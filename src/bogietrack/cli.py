@@ -507,8 +507,10 @@ def _cmd_simulate(args):
             labels = ("ws1 left", "ws1 right", "ws2 left", "ws2 right")
             print("second half of the run:")
             for k, lab in enumerate(labels):
+                pct = s['Q']['amplitude_percent'][k]
+                pct = f"{pct:5.1f} %" if pct == pct else "  n/a  "  # n/a: mean load 0, wheel off the rail
                 print(f"  {lab:9s}  Q {s['Q']['mean'][k] / 1e3:7.2f} kN +- "
-                      f"{s['Q']['amplitude_percent'][k]:5.1f} %  torque {s['torque']['mean'][k]:6.0f} +- "
+                      f"{pct}  torque {s['torque']['mean'][k]:6.0f} +- "
                       f"{s['torque']['amplitude'][k]:4.0f} N m"
                       f"  slip max {s['slip']['max'][k]:.3f}")
         if args.plot:

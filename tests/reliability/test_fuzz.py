@@ -148,6 +148,13 @@ FLOAT = st.one_of(
     st.floats(allow_nan=True, allow_infinity=True).map(repr),
     st.floats(-1e4, 1e4).map(lambda x: f"{x:g}"),
     st.sampled_from(["0", "-1", "1e400", "abc", "", "1,5", "nan", "-inf", "1e-300", "0x10"]))
+
+
+def num(lo, hi):
+    """Mostly in the allowed range, sometimes anything (FLOAT)."""
+    return st.one_of(st.floats(lo, hi).map(repr), st.floats(lo, hi).map(repr), FLOAT)
+
+
 INT = st.one_of(st.integers(-10**6, 10**6).map(str), st.sampled_from(["0", "1", "2", "11", "1.5", "x", ""]))
 PATH_OUT = st.sampled_from(["out.png", "out.json", "out.npz", "out", "/missing/x.png", "d", "out.xyz", "",
                             "out.toml", "out.pdf", "existing.png", "d/out.png", "x.md"])
@@ -162,22 +169,24 @@ SPEC = {
     "track": {"--track": PRESET_T, "--bogie": PRESET_B, "--json": None, "--plot": PATH_OUT, "--save": PATH_OUT},
     "tracks": {"--bogie": PRESET_B, "--json": None, "--plot": PATH_OUT, "--save": PATH_OUT},
     "identify-track": {"--out": st.sampled_from(["d", "/missing/dir", "existing.png", ".", ""]),
-                       "--half-wheelbase": FLOAT, "--json": None},
-    "modes": {"--bogie": PRESET_B, "--track": PRESET_T, "--v0": FLOAT, "--spin": FLOAT, "--omega": FLOAT,
-              "--bending-fmax": FLOAT, "--fmax": FLOAT, "--torsion-fmax": FLOAT, "--campbell": INT,
-              "--wheelset-only": None, "--free": None, "--springs": st.tuples(FLOAT, FLOAT), "--json": None,
+                       "--half-wheelbase": num(0.5, 2.0), "--json": None},
+    "modes": {"--bogie": PRESET_B, "--track": PRESET_T, "--v0": num(1.0, 120.0), "--spin": num(-500.0, 500.0), "--omega": FLOAT,
+              "--bending-fmax": num(1.0, 2000.0), "--fmax": FLOAT, "--torsion-fmax": num(1.0, 5000.0),
+              "--campbell": st.one_of(st.integers(0, 101).map(str), INT),
+              "--wheelset-only": None, "--free": None, "--springs": st.tuples(num(1e4, 1e9), num(1e4, 1e9)), "--json": None,
               "--plot": PATH_OUT, "--save": PATH_OUT},
-    "frf": {"--bogie": PRESET_B, "--track": st.lists(PRESET_T, min_size=1, max_size=3), "--v0": FLOAT,
-            "--wheel": WHEEL, "--fmin": FLOAT, "--fmax": FLOAT, "--df": FLOAT, "--basis-fmax": FLOAT,
+    "frf": {"--bogie": PRESET_B, "--track": st.lists(PRESET_T, min_size=1, max_size=3), "--v0": num(1.0, 120.0),
+            "--wheel": WHEEL, "--fmin": num(0.0, 100.0), "--fmax": num(0.0, 1300.0), "--df": num(0.0, 50.0),
+            "--basis-fmax": num(1.0, 5000.0),
             "--output": st.sampled_from(["wheel", "rail", "relative", "contact_force", "x"]), "--json": None,
             "--arrays": None, "--plot": PATH_OUT, "--save": PATH_OUT},
-    "simulate": {"--bogie": PRESET_B, "--track": PRESET_T, "--v0": FLOAT, "--t-end": FLOAT, "--basis-fmax": FLOAT,
+    "simulate": {"--bogie": PRESET_B, "--track": PRESET_T, "--v0": num(1.0, 120.0), "--t-end": num(0.0, 100.0), "--basis-fmax": num(1.0, 5000.0),
                  "--hertz": st.sampled_from(["nonlinear", "linear", "x"]),
-                 "--creep": st.sampled_from(["nonlinear", "linear", "none", "x"]), "--curve-radius": FLOAT,
-                 "--cant": FLOAT, "--no-parametric": None, "--no-unbalance": None,
+                 "--creep": st.sampled_from(["nonlinear", "linear", "none", "x"]), "--curve-radius": st.one_of(num(-8000.0, -150.0), num(150.0, 8000.0)),
+                 "--cant": num(0.0, 0.25), "--no-parametric": None, "--no-unbalance": None,
                  "--method": st.sampled_from(["RK45", "DOP853", "Radau", "BDF", "LSODA", "RK23", "Euler", ""]),
-                 "--rtol": FLOAT, "--json": None, "--plot": PATH_OUT, "--save": PATH_OUT},
-    "identify-bogie": {"--bogie": PRESET_B, "--track": PRESET_T, "--spin": FLOAT, "--max-nfev": INT,
+                 "--rtol": num(1e-10, 1e-3), "--json": None, "--plot": PATH_OUT, "--save": PATH_OUT},
+    "identify-bogie": {"--bogie": PRESET_B, "--track": PRESET_T, "--spin": num(-500.0, 500.0), "--max-nfev": st.one_of(st.integers(1, 10000).map(str), INT),
                        "--out": PATH_OUT, "--table": PATH_OUT, "--dry-run": None, "--json": None},
 }
 
@@ -306,3 +315,56 @@ def test_fuzz_cli_options(capsys, cli_env, args):
 @given(args=argv())
 def test_fuzz_cli_options_slow(capsys, cli_env, args):
     _check_cli(capsys, cli_env, args)
+
+
+# ----------------------------------------------------------------------------- real runs
+@st.composite
+def valid_run(draw):
+    """A valid frf or simulate command line with a small problem, run for real."""
+    trk = draw(st.sampled_from(["soft", "hard", "very_hard"]))
+    v0 = draw(st.floats(20.0, 80.0))
+    if draw(st.booleans()):
+        fmin = draw(st.floats(1.0, 50.0))
+        fmax = draw(st.floats(fmin, 200.0))
+        df = draw(st.floats(max((fmax - fmin) / 40.0, 0.5), 50.0))
+        return ["frf", "--track", trk, "--v0", repr(v0), "--fmin", repr(fmin), "--fmax", repr(fmax),
+                "--df", repr(df), "--basis-fmax", repr(max(fmax, 150.0)), "--json", "--arrays",
+                "--wheel", draw(st.sampled_from(["ws1/left", "ws1/right", "ws2/left", "ws2/right"]))]
+    out = ["simulate", "--track", trk, "--v0", repr(v0), "--t-end", repr(draw(st.floats(0.002, 0.01))),
+           "--basis-fmax", "200", "--json", "--hertz", draw(st.sampled_from(["nonlinear", "linear"])),
+           "--creep", draw(st.sampled_from(["nonlinear", "linear", "none"]))]
+    if draw(st.booleans()):
+        out += ["--curve-radius", repr(draw(st.sampled_from([-1, 1])) * draw(st.floats(2000.0, 8000.0))),
+                "--cant", repr(draw(st.floats(0.0, 0.15)))]
+    return out
+
+
+@pytest.mark.slow
+@settings(max_examples=25, deadline=None, suppress_health_check=list(HealthCheck))
+@given(args=valid_run())
+def test_fuzz_cli_real_runs_slow(capsys, args):
+    import json
+
+    def refuse(c):
+        raise ValueError(c)
+
+    signal.signal(signal.SIGALRM, _alarm)
+    signal.alarm(300)
+    try:
+        code = main(args)
+    finally:
+        signal.alarm(0)
+    out, err = capsys.readouterr()
+    assert code == 0, (args, err)
+    d = json.loads(out, parse_constant=refuse)
+    TALLY[f"real run: {args[0]} exit 0"] += 1
+    if args[0] == "frf":
+        f = d["freqs_hz"]
+        fmin, fmax = float(args[args.index("--fmin") + 1]), float(args[args.index("--fmax") + 1])
+        assert f[0] == pytest.approx(fmin) and fmin <= f[-1] <= fmax * (1 + 1e-12)
+        assert all(a is not None and a > 0 for x in d["abs_receptance_m_per_n"].values() for a in x)
+    else:
+        assert d["success"], d["message"]
+        q0 = d["info"]["static_wheel_load_n"]
+        means = d["summary"]["Q"]["mean"]
+        assert all(0.3 * q0 < m < 1.7 * q0 for m in means), means

@@ -272,3 +272,44 @@ def test_truncated_npz_refused(small_system, tmp_path):
     p.write_bytes(data[: len(data) // 2])
     with pytest.raises(bt.ParameterError, match="not a readable bogietrack result"):
         bt.load(p)
+
+
+def test_failed_simulation_cli_exit_1_files_marked(capsys, in_tmp, small_system, monkeypatch):
+    """A numerical failure: exit 1 with one line naming time and cause; the partial results
+    are written and marked failed in the .npz, the .json and the figure."""
+    sim = small_system.simulation(basis_f_max=300.0, parametric=False, unbalance=False,
+                                  force=lambda t: {f"ws{i}/u@wheel{j}": -2e5 * min(t / 0.002, 1.0)
+                                                   for i in (1, 2) for j in (0, 1)})
+    failed = sim.run(0.01)
+    monkeypatch.setattr(bt.System, "simulate", lambda self, *a, **k: failed)
+    for save in ("fail.npz", "fail.json"):
+        code, out, err = cli(capsys, "simulate", "--plot", "fail.png", "--save", save)
+        assert code == 1
+        lines = err.strip().splitlines()
+        assert len(lines) == 1 and lines[0].startswith("bogietrack: simulation failed: contact lost on every "
+                                                       "wheel at t = "), err
+    assert bt.load(in_tmp / "fail.npz").success is False
+    assert json.loads((in_tmp / "fail.json").read_text())["success"] is False
+    assert (in_tmp / "fail.png").stat().st_size > 1000
+
+
+def test_identify_track_checks_everything_before_writing(capsys, in_tmp, monkeypatch):
+    import dataclasses
+
+    good = bt.presets.track("soft")
+    calls = []
+
+    def fake(name, half_wheelbase):
+        calls.append(name)
+        trk = good if name == "soft" else dataclasses.replace(
+            good, coupling=dataclasses.replace(good.coupling, k_cy=-5.0))
+        return trk, {}, {}
+
+    monkeypatch.setattr(bt.track, "identify_track", fake)
+    (in_tmp / "out").mkdir()
+    code, out, err = cli(capsys, "identify-track", "soft", "hard", "--out", "out")
+    one_line_error(code, err, "identified track hard.coupling.k_cy", "-5.0")
+    assert calls == ["soft", "hard"] and list((in_tmp / "out").iterdir()) == []
+    code, out, err = cli(capsys, "identify-track", "soft", "--out", "out", "--json")
+    assert code == 0, err
+    assert bt.presets.track(in_tmp / "out" / "track-soft.toml") == good

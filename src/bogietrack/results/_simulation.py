@@ -115,7 +115,9 @@ class SimulationResult(Result):
             d = {"mean": mean, "amplitude": amp, "max": x.max(axis=1), "min": x.min(axis=1),
                  "dominant_hz": [_dominant(self.t[m], xi) for xi in x]}
             if name == "Q":
-                d["amplitude_percent"] = 100.0 * amp / mean
+                # undefined (None in JSON) for a wheel whose mean load is 0 (off the rail)
+                d["amplitude_percent"] = np.divide(100.0 * amp, mean, out=np.full_like(amp, np.nan),
+                                                   where=mean > 0)
             out[name] = d
         return out
 
