@@ -604,7 +604,7 @@ def build_parser():
     s.add_argument("--torsion-fmax", type=float, default=defaults.TORSION_F_MAX,
                    help=f"upper end of the torsion modes (Hz), default {defaults.TORSION_F_MAX:g}")
     s.add_argument("--campbell", type=int, metavar="N", default=0,
-                   help="add a Campbell diagram with N spins in 0-250 rad/s (11 with --plot)")
+                   help="add a Campbell diagram with N spins (2-101, ~4 s each) in 0-250 rad/s (11 with --plot)")
     s.add_argument("--wheelset-only", action="store_true", help="a single wheelset on its own")
     s.add_argument("--free", action="store_true", help="with --wheelset-only: free-free")
     s.add_argument("--springs", type=float, nargs=2, metavar=("KZ", "KX"),

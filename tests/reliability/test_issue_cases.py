@@ -313,3 +313,30 @@ def test_identify_track_checks_everything_before_writing(capsys, in_tmp, monkeyp
     code, out, err = cli(capsys, "identify-track", "soft", "--out", "out", "--json")
     assert code == 0, err
     assert bt.presets.track(in_tmp / "out" / "track-soft.toml") == good
+
+
+def test_contact_fault_classes():
+    """The fault detector on synthetic histories: persistent loss, bounce, blow-up, NaN."""
+    from bogietrack._faults import contact_fault
+
+    t = np.linspace(0.0, 0.1, 1001)
+    names = bt.defaults.WHEELS
+    q = np.full((4, t.size), 6e4)
+    assert contact_fault(t, q, 6e4, names) == (None, None)
+    off = q.copy()
+    off[:, t > 0.05] = 0.0                                   # leaves the rails for good
+    fault, _ = contact_fault(t, off, 6e4, names)
+    assert fault.startswith("contact lost on every wheel at t = 0.0501 s (to the end of the run)")
+    bounce = q.copy()
+    bounce[:, (t > 0.05) & (t < 0.055)] = 0.0                # 4 ms in the air: a bounce
+    fault, note = contact_fault(t, bounce, 6e4, names)
+    assert fault is None and "bounces of at most 4.8 ms" in note and "ws2/right" in note
+    long = q.copy()
+    long[:, (t > 0.02) & (t < 0.05)] = 0.0                   # 30 ms: left the rails
+    assert "for 29.8 ms" in contact_fault(t, long, 6e4, names)[0]
+    big = q.copy()
+    big[2, 500] = 1e9
+    assert "diverged" in contact_fault(t, big, 6e4, names)[0]
+    nan = q.copy()
+    nan[1, 700] = np.nan
+    assert contact_fault(t, nan, 6e4, names)[0] == "non-finite contact force at t = 0.07 s"

@@ -135,4 +135,4 @@ def test_energy_balance_on_short_linear_runs(small_system, amp, freq, ref):
     w_in, w_diss = sol.y[-2, -1], sol.y[-1, -1]
     assert w_diss >= 0.0
     assert energy > 0.0
-    assert abs(energy - (w_in - w_diss)) <= 1e-6 * max(abs(w_in), energy)
+    assert abs(energy - (w_in - w_diss)) <= 1e-8 * max(abs(w_in), energy)
