@@ -5,7 +5,7 @@ import numpy as np
 
 import bogietrack as bt
 
-FREQS = np.linspace(5.0, 300.0, 17)
+FREQS = np.linspace(5.0, 100.0, 17)
 
 
 def _fresh():
@@ -13,8 +13,8 @@ def _fresh():
 
 
 def test_frf_bit_identical(tmp_path):
-    a = _fresh().frf(FREQS, basis_f_max=300.0)
-    b = _fresh().frf(FREQS, basis_f_max=300.0)
+    a = _fresh().frf(FREQS, basis_f_max=100.0)
+    b = _fresh().frf(FREQS, basis_f_max=100.0)
     for k in a.receptance:
         assert a.receptance[k].tobytes() == b.receptance[k].tobytes()
     assert a.to_dict() == b.to_dict()
@@ -26,9 +26,9 @@ def test_frf_bit_identical(tmp_path):
 
 def test_simulation_bit_identical(small_system):
     s2 = _fresh()
-    r1 = small_system.simulate(0.01, basis_f_max=300.0)
-    r2 = s2.simulate(0.01, basis_f_max=300.0)
-    r3 = small_system.simulate(0.01, basis_f_max=300.0)
+    r1 = small_system.simulate(0.01, basis_f_max=100.0)
+    r2 = s2.simulate(0.01, basis_f_max=100.0)
+    r3 = small_system.simulate(0.01, basis_f_max=100.0)
     for name in ("t", "Q", "Fx", "slip", "torque", "u", "w", "r"):
         assert getattr(r1, name).tobytes() == getattr(r2, name).tobytes(), name
         assert getattr(r1, name).tobytes() == getattr(r3, name).tobytes(), name

@@ -87,15 +87,24 @@ def _omega_line(res):
     return max(abs(2 * np.mean(qq * np.exp(-1j * h * Om * tt))) for h in (1, 2))
 
 
+_ZERO = {}
+
+
+def _zero_unbalance_system(small_system):
+    """The same bogie with every eccentricity 0 (built once)."""
+    if not _ZERO:
+        bogie, ws = small_system.bogie, small_system.bogie.wheelset
+        zero = dataclasses.replace(bogie, wheelset=dataclasses.replace(ws, rings=tuple(
+            dataclasses.replace(r, eccentricity=0.0) for r in ws.rings)))
+        _ZERO["s"] = bt.System(zero, small_system.track)
+    return _ZERO["s"]
+
+
 @settings(max_examples=3, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
-@given(phase=st.floats(0.0, 2 * math.pi))
-def test_zero_unbalance_removes_the_omega_lines(small_system, phase):
-    bogie, track = small_system.bogie, small_system.track
-    ws = bogie.wheelset
-    zero = dataclasses.replace(bogie, wheelset=dataclasses.replace(ws, rings=tuple(
-        dataclasses.replace(r, eccentricity=0.0, unbalance_phase=phase) for r in ws.rings)))
-    s0 = bt.System(zero, track)
-    kw = dict(basis_f_max=BASIS, parametric=False)
+@given(hertz=st.sampled_from(["nonlinear", "linear"]), creep=st.sampled_from(["nonlinear", "linear", "none"]))
+def test_zero_unbalance_removes_the_omega_lines(small_system, hertz, creep):
+    s0 = _zero_unbalance_system(small_system)
+    kw = dict(basis_f_max=BASIS, parametric=False, hertz=hertz, creep=creep)
     with_unb = small_system.simulate(0.15, **kw)
     without = s0.simulate(0.15, **kw)
     off = s0.simulate(0.15, unbalance=False, **kw)
