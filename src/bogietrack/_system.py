@@ -200,6 +200,8 @@ class System:
 
         self._need_track("track_receptance")
         with_reference = check_bool("with_reference", with_reference)
+        if freqs is not None:
+            freqs = check_freqs(freqs)
         res = track_result(self._track, self._bogie.frame.half_wheelbase, freqs, with_reference)
         res.meta = self.meta(analysis="track_receptance", with_reference=with_reference,
                              freqs_hz=None if freqs is None else np.asarray(freqs, dtype=float).tolist())

@@ -9,7 +9,7 @@ import math
 
 __all__ = ["ParameterError", "check_number", "check_int", "check_bool", "check_choice", "check_freqs",
            "check_quantity", "check_parameters", "check_options", "check_output_path", "check_output_dir",
-           "checked_function", "count_check", "check_run", "check_curve", "SOLVER_METHODS"]
+           "checked_function", "checked_loads", "count_check", "check_run", "check_curve", "SOLVER_METHODS"]
 
 #: The :func:`scipy.integrate.solve_ivp` methods a simulation accepts.
 SOLVER_METHODS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
@@ -487,3 +487,36 @@ def check_curve(curve_radius, cant, v0, rail_spacing, cg_height):
         raise ParameterError("curve_radius", R0, f"the quasi-static load transfer lifts the inner wheels off "
                              f"at v0 = {v0:g} m/s, cant {cant:g} m: allowed |R0| > {r_min:.0f} m")
     return R0, cant
+
+
+def checked_loads(name, fn):
+    """Wrap a user function of time returning loads ``{ref: N}`` so that a wrong return type is named.
+
+    Non-finite values pass through (the integration then stops and reports the
+    time); a value that is not a real number, or a return value that is not a
+    mapping, raises :class:`ParameterError` naming ``name(t)``.
+
+    Parameters
+    ----------
+    name : str
+        Name for the message (``"force"``).
+    fn : callable
+        ``fn(t) -> {ref: value}``.
+
+    Returns
+    -------
+    callable
+    """
+    from collections.abc import Mapping
+
+    def g(t):
+        v = fn(t)
+        if not isinstance(v, Mapping):
+            raise ParameterError(f"{name}(t = {t:.6g} s)", type(v).__name__, "must return a dict {ref: N}")
+        for k, a in v.items():
+            if not isinstance(k, str) or isinstance(a, bool) or not isinstance(a, (int, float)) \
+                    and not _is_real_scalar(a):
+                raise ParameterError(f"{name}(t = {t:.6g} s)[{k!r}]", a, "must be a real number (N)")
+        return v
+
+    return g

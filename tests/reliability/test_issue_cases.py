@@ -169,6 +169,13 @@ def test_ctrl_c_exits_quietly_with_130(tmp_path):
     (lambda s: s.simulate(0.01, basis_f_max=300.0, cant=0.1), ["cant", "only on a curve"]),
     (lambda s: s.simulation(f_max=400.0), ["f_max", "not an option of System.simulation"]),
     (lambda s: s.modes(campbell=np.linspace(0, 250, 100000)), ["campbell", "100000 spins", "1 to 201"]),
+    (lambda s: s.track_receptance(freqs=[[1, 2]]), ["freqs", "1-D array"]),
+    (lambda s: s.simulate(0.002, basis_f_max=300.0, parametric="no"), ["parametric", "'no'", "True or False"]),
+    (lambda s: s.simulate(0.002, basis_f_max=300.0, force=lambda t: [1.0]), ["force(t = 0 s)", "dict"]),
+    (lambda s: s.simulate(0.002, basis_f_max=300.0, force=lambda t: {"frame/z": "1"}),
+     ["force(t = 0 s)['frame/z']", "real number"]),
+    (lambda s: s.simulate(0.002, basis_f_max=300.0, roughness=lambda t: [0.0]), ["roughness(t = 0 s)", "4 finite"]),
+    (lambda s: s.frf([10.0], residual="no", basis_f_max=300.0), ["residual", "True or False"]),
 ])
 def test_api_one_line_error(small_system, call, words):
     with pytest.raises(bt.ParameterError) as ei:
@@ -340,3 +347,12 @@ def test_contact_fault_classes():
     nan = q.copy()
     nan[1, 700] = np.nan
     assert contact_fault(t, nan, 6e4, names)[0] == "non-finite contact force at t = 0.07 s"
+
+
+def test_nan_force_at_the_first_step_is_a_marked_failure(small_system):
+    res = small_system.simulate(0.002, basis_f_max=300.0, force=lambda t: {"frame/z": float("nan")})
+    assert not res.success and "became non-finite" in res.message and "t = 0 s" in res.message
+    assert res.t.size <= 1
+    import json
+
+    json.dumps(res.to_dict(), allow_nan=False)

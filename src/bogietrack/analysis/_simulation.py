@@ -47,7 +47,8 @@ from scipy.linalg.lapack import dposv as _dposv
 from ..contact import WheelRailContact
 from .._faults import contact_fault
 from ..defaults import WHEELS as WHEEL_NAMES
-from .._validation import ParameterError, check_curve, check_number, check_run, checked_function
+from .._validation import (ParameterError, check_bool, check_curve, check_number, check_run, checked_function,
+                           checked_loads)
 from ._modal_equations import RAIL_UNDER, WHEELS, ModalModel
 from ..track import DOF_NAMES
 
@@ -108,10 +109,10 @@ class Simulation:
             if fn is not None and not callable(fn):
                 raise ParameterError(name, type(fn).__name__, "a callable of time t (s)")
         self.modal = mm = modal
-        self.hertz, self.creep, self.parametric, self.unbalance = hertz, creep, bool(parametric), \
-            bool(unbalance)
+        self.hertz, self.creep, self.parametric, self.unbalance = hertz, creep, \
+            check_bool("parametric", parametric), check_bool("unbalance", unbalance)
         self.roughness = None if roughness is None else checked_function("roughness", roughness, 4)
-        self.force = force
+        self.force = None if force is None else checked_loads("force", force)
         self._nonfinite_t = None
         bogie, track = mm.bogie, mm.track
         self.v0, self.Omega, self.N = mm.v0, mm.Omega, mm.N
@@ -480,6 +481,9 @@ class Simulation:
         sol = scipy.integrate.solve_ivp(self.rhs, (t_start, t_end), y0, method=method, t_eval=t_eval,
                                         rtol=rtol, atol=atol, events=finite, **kw)
         ok = sol.status == 0
+        # a failure at the first step leaves sol.t, sol.y as empty lists
+        sol.t = np.asarray(sol.t, dtype=float)
+        sol.y = np.asarray(sol.y, dtype=float).reshape(2 * N, sol.t.size)
         if sol.status == 1:
             msg = f"integration stopped at t = {sol.t_events[0][0]:.6g} s: the state became non-finite"
         elif sol.status == -1:
