@@ -267,6 +267,8 @@ def _check_args(args):
             _refuse("--out", args.out, "not with --dry-run (nothing is written)")
         if args.out:
             check_output_path("--out", args.out, (".toml",))
+        elif not args.dry_run:  # the default file ./bogie-NAME.toml
+            check_output_path("--bogie", Path.cwd() / f"bogie-{args.bogie}.toml", (".toml",))
         if args.table:
             check_output_path("--table", args.table)
         _check_distinct(args, ("--out", "out"), ("--table", "table"))
