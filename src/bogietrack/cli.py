@@ -683,6 +683,19 @@ def main(argv=None):
     int
         Exit status: 0 on success, 2 on a ParameterError or a usage error.
     """
+    import warnings
+
+    with warnings.catch_warnings():  # restores the warning display on return
+        warnings.showwarning = _one_line_warning
+        return _main(argv)
+
+
+def _one_line_warning(message, category, filename, lineno, file=None, line=None):
+    text = " ".join(str(message).split())
+    print(f"bogietrack: warning: {category.__name__}: {text}", file=sys.stderr if file is None else file)
+
+
+def _main(argv):
     try:
         parser = build_parser()
         argv = sys.argv[1:] if argv is None else list(argv)

@@ -356,3 +356,21 @@ def test_nan_force_at_the_first_step_is_a_marked_failure(small_system):
     import json
 
     json.dumps(res.to_dict(), allow_nan=False)
+
+
+def test_warnings_are_one_line_and_the_display_is_restored(capsys, monkeypatch):
+    import warnings
+
+    names = bt.presets.names
+    shown = warnings.showwarning
+
+    def noisy(*a, **k):
+        warnings.warn("overflow in\nsomething", RuntimeWarning)
+        return names(*a, **k)
+
+    monkeypatch.setattr(bt.presets, "names", noisy)
+    with warnings.catch_warnings():
+        warnings.simplefilter("always")
+        code, out, err = cli(capsys, "presets")
+    assert code == 0 and err == "bogietrack: warning: RuntimeWarning: overflow in something\n"
+    assert warnings.showwarning is shown
