@@ -368,3 +368,66 @@ def test_fuzz_cli_real_runs_slow(capsys, args):
         q0 = d["info"]["static_wheel_load_n"]
         means = d["summary"]["Q"]["mean"]
         assert all(0.3 * q0 < m < 1.7 * q0 for m in means), means
+
+
+# ----------------------------------------------------------------------------- API
+ANY = st.one_of(st.none(), st.booleans(), st.integers(-10, 10**6), st.floats(allow_nan=True, allow_infinity=True),
+                st.text(max_size=5), st.lists(st.floats(allow_nan=True, allow_infinity=True), max_size=4),
+                st.just({}))
+
+
+@st.composite
+def api_call(draw):
+    kind = draw(st.sampled_from(["frf", "simulate"]))
+    if kind == "frf":
+        freqs = draw(st.one_of(st.lists(st.floats(0.5, 300.0), min_size=1, max_size=6), ANY))
+        kw = {"wheel": draw(st.one_of(st.sampled_from(bt.defaults.WHEELS), ANY)),
+              "residual": draw(st.one_of(st.booleans(), ANY)),
+              "formula": draw(st.one_of(st.sampled_from(["complex", "paper"]), ANY))}
+        return kind, (freqs,), {k: v for k, v in kw.items() if draw(st.booleans())}
+    t_end = draw(st.one_of(st.floats(1e-4, 2e-3), ANY))
+    kw = {"hertz": draw(st.one_of(st.sampled_from(["nonlinear", "linear"]), ANY)),
+          "creep": draw(st.one_of(st.sampled_from(["nonlinear", "linear", "none"]), ANY)),
+          "parametric": draw(st.one_of(st.booleans(), ANY)), "unbalance": draw(st.one_of(st.booleans(), ANY)),
+          "curve_radius": draw(st.one_of(st.floats(-8000.0, 8000.0), ANY)),
+          "cant": draw(st.one_of(st.floats(0.0, 0.2), ANY)),
+          "run": draw(st.one_of(st.fixed_dictionaries({}, optional={
+              "rtol": st.one_of(st.floats(1e-9, 1e-4), ANY), "n_out": st.one_of(st.integers(2, 50), ANY),
+              "method": st.one_of(st.sampled_from(["RK45", "DOP853", "LSODA"]), ANY)}), ANY))}
+    return kind, (t_end,), {k: v for k, v in kw.items() if draw(st.booleans())}
+
+
+def _check_api(system, call):
+    import json
+
+    import numpy as np
+
+    kind, args, kw = call
+    try:
+        res = getattr(system, kind)(*args, basis_f_max=300.0, **kw)
+    except bt.ParameterError as exc:
+        assert "\n" not in str(exc)
+        TALLY["api: ParameterError"] += 1
+        return
+    json.dumps(res.to_dict(), allow_nan=False)
+    if kind == "frf":
+        assert np.array_equal(res.freqs, np.atleast_1d(np.asarray(args[0], dtype=float)))
+        assert all(np.all(np.isfinite(v)) for v in res.receptance.values())
+    else:
+        assert res.message
+        if res.success:
+            assert np.all(np.isfinite(res.Q)) and np.all(res.Q >= 0)
+    TALLY[f"api: {kind} result"] += 1
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=list(HealthCheck))
+@given(call=api_call())
+def test_fuzz_api(small_system, call):
+    _check_api(small_system, call)
+
+
+@pytest.mark.slow
+@settings(max_examples=1000, deadline=None, suppress_health_check=list(HealthCheck))
+@given(call=api_call())
+def test_fuzz_api_slow(small_system, call):
+    _check_api(small_system, call)
