@@ -23,7 +23,7 @@ def test_run_a_small_study(tmp_path):
     cfg["system"]["v0"] = 60.0
     cfg["analyses"].update(track_receptance=False, frf=True, simulation=True)
     cfg["simulation"].update(t_end=0.01, t_from=0.005, basis_f_max=100.0)
-    cfg["frf"].update(f_min=10.0, f_max=200.0, df=10.0)
+    cfg["frf"].update(f_min=10.0, f_max=100.0, df=10.0)   # within the 100 Hz basis
     cfg["excitation"] = [{"type": "corrugation", "wavelength": 0.5, "amplitude": 2e-6, "rail": "right"}]
     cfg["output"]["formats"] = ["npz", "csv"]
     from bogietrack.studies import run_config

@@ -55,7 +55,10 @@ import scipy.integrate
 from scipy.linalg.lapack import dposv as _dposv
 
 from ..contact import WheelRailContact
-from .._validation import ParameterError, check_number
+from .._faults import contact_fault
+from ..defaults import WHEELS as WHEEL_NAMES
+from .._validation import (ParameterError, check_bool, check_curve, check_number, check_run, checked_function,
+                           checked_loads)
 from ._modal_equations import RAIL_UNDER, WHEELS, ModalModel
 from ..track import DOF_NAMES
 
@@ -108,7 +111,7 @@ class Simulation:
     Examples
     --------
     >>> import bogietrack as bt
-    >>> sim = bt.System(bt.presets.bogie("25ANa"), bt.presets.track("hard")).simulation(f_max=400.0)
+    >>> sim = bt.System(bt.presets.bogie("25ANa"), bt.presets.track("hard")).simulation(basis_f_max=400.0)
     >>> res = sim.run(0.02)
     >>> res.success
     True
@@ -126,16 +129,17 @@ class Simulation:
         for name, fn in (("roughness", roughness), ("force", force)):
             if fn is not None and not callable(fn):
                 raise ParameterError(name, type(fn).__name__, "a callable of time t (s)")
-        self.lateral = bool(lateral)
+        self.lateral = check_bool("lateral", lateral)
         self.kinematic_coupling = bool(kinematic_coupling)
         if self.kinematic_coupling and not self.lateral:
             raise ParameterError("kinematic_coupling", True, "only with lateral=True")
         if self.lateral:
             modal = modal.with_lateral()
         self.modal = mm = modal
-        self.hertz, self.creep, self.parametric, self.unbalance = hertz, creep, bool(parametric), \
-            bool(unbalance)
-        self.roughness, self.force = roughness, force
+        self.hertz, self.creep, self.parametric, self.unbalance = hertz, creep, \
+            check_bool("parametric", parametric), check_bool("unbalance", unbalance)
+        self.roughness = None if roughness is None else checked_function("roughness", roughness, 4)
+        self.force = None if force is None else checked_loads("force", force)
         self._nonfinite_t = None
         bogie, track = mm.bogie, mm.track
         self.v0, self.Omega, self.N = mm.v0, mm.Omega, mm.N
@@ -280,12 +284,9 @@ class Simulation:
 
     def _setup_curve(self, curve_radius, cant):
         """Curving terms: the creepage ``zeta a / (2 R_0)`` of (3.2)_5 and the load transfer."""
-        R0 = float(check_number("curve_radius", curve_radius, allow_inf=True))
-        if R0 == 0.0 or (math.isinf(R0) and R0 < 0):
-            raise ParameterError("curve_radius", R0, "non-zero (m), +inf for straight track")
-        self.curve_radius = R0
-        self.cant = check_number("cant", cant, low=0.0, high=0.25)
         mm = self.modal
+        R0, self.cant = check_curve(curve_radius, cant, self.v0, mm.track.rail_spacing, mm.bogie.cg_height)
+        self.curve_radius = R0
         a = mm.track.rail_spacing
         zeta = np.array([-1.0, 1.0, -1.0, 1.0])          # wheel0 = left (i = 2), wheel1 = right
         straight = math.isinf(R0)
@@ -754,7 +755,9 @@ class Simulation:
         """
         from ..results import SimulationResult
 
-        t_end = check_number("t_end", t_end, low=t_start, low_open=True, high=100.0)
+        ck = check_run(t_end, t_start, method, rtol, atol, n_out, max_step)
+        t_end, t_start, method, rtol, atol, n_out = (ck[k] for k in ("t_end", "t_start", "method", "rtol",
+                                                                    "atol", "n_out"))
         N = self.N
         y0 = self.static_state() if y0 is None else np.asarray(y0, dtype=float)
         if y0.shape != (2 * N,) or not np.all(np.isfinite(y0)):
@@ -767,11 +770,19 @@ class Simulation:
                 * (rtol / 1e-6)
         finite = _FiniteEvent()
         self._nonfinite_t = None
+        if not math.isfinite(float(np.sum(self.rhs(t_start, y0)))):
+            # solve_ivp would start from a NaN step size and never return
+            msg = (f"integration failed at t = {self._nonfinite_t:.6g} s: the right-hand side "
+                   "became non-finite (a user force or roughness, or a blow-up); no step taken")
+            return SimulationResult.from_solution(self, np.zeros(0), np.zeros((2 * N, 0)), False, msg, 1)
         kw = {} if max_step is None else {"max_step": check_number("max_step", max_step, low=0.0,
                                                                    low_open=True)}
         sol = scipy.integrate.solve_ivp(self.rhs, (t_start, t_end), y0, method=method, t_eval=t_eval,
                                         rtol=rtol, atol=atol, events=finite, **kw)
         ok = sol.status == 0
+        # a failure at the first step leaves sol.t, sol.y as empty lists
+        sol.t = np.asarray(sol.t, dtype=float)
+        sol.y = np.asarray(sol.y, dtype=float).reshape(2 * N, sol.t.size)
         if sol.status == 1:
             msg = f"integration stopped at t = {sol.t_events[0][0]:.6g} s: the state became non-finite"
         elif sol.status == -1:
@@ -784,7 +795,13 @@ class Simulation:
                 msg = f"integration failed after t = {tl:.6g} s: {sol.message}"
         else:
             msg = sol.message
-        return SimulationResult.from_solution(self, sol.t, sol.y, ok, msg, sol.nfev)
+        res = SimulationResult.from_solution(self, sol.t, sol.y, ok, msg, sol.nfev)
+        fault, note = contact_fault(res.t, res.Q, self.Q0, WHEEL_NAMES)
+        if fault and res.success:
+            res.success, res.message = False, fault
+        elif note:
+            res.message = f"{res.message}; {note}"
+        return res
 
 
 def _newton(resid, x, tol=1e-15, iterations=60):

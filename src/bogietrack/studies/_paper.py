@@ -199,6 +199,7 @@ def paper_report(out, level="quick", progress=None):
 
     # --- Fig. 8: FRF
     f8 = np.arange(defaults.FRF_F_MIN, defaults.FRF_F_MAX + 0.5 * cfg["frf_df"], cfg["frf_df"])
+    f8 = f8[f8 <= cfg["basis_f_max"]]          # the FRF within the level's modal basis
     from matplotlib.figure import Figure
 
     fig = Figure(figsize=(8.0, 4.5))

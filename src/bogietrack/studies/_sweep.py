@@ -239,6 +239,10 @@ def run_sweep(out, v0, *, track=("hard",), curve_radius=(math.inf,), cant=(0.0,)
     frf_freqs = (np.arange(defaults.FRF_F_MIN, defaults.FRF_F_MAX + 0.5 * defaults.FRF_DF, defaults.FRF_DF)
                  if frf_freqs is None else np.asarray(check_number("frf_freqs", frf_freqs, low=0.0,
                                                                    low_open=True, high=5000.0), dtype=float))
+    # the resonance map's FRF within the modal basis the simulations use (it is accurate there only)
+    frf_freqs = np.atleast_1d(frf_freqs)[np.atleast_1d(frf_freqs) <= basis_f_max]
+    if frf_freqs.size == 0:
+        raise ParameterError("frf_freqs", "none below basis_f_max", f"frequencies up to {basis_f_max:g} Hz")
     options = dict(options or {})
     bad = set(options) - {"hertz", "creep", "parametric", "unbalance", "creep_law"}
     if bad:
