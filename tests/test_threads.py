@@ -65,3 +65,25 @@ def test_environment_variable(monkeypatch):
         bt.blas_threads()
     with pytest.raises(bt.ParameterError):
         bt.set_blas_threads(0)
+
+
+@pytest.mark.parametrize("argv0,env,expected", [
+    ("/usr/bin/bogietrack", {}, "1"),                      # the command: set before numpy loads
+    ("/usr/bin/bogietrack", {"OPENBLAS_NUM_THREADS": "3"}, "3"),   # the user's value kept
+    ("/usr/bin/bogietrack", {"BOGIETRACK_BLAS_THREADS": "none"}, None),
+    ("/usr/bin/bogietrack", {"BOGIETRACK_BLAS_THREADS": "2"}, "2"),
+    ("my_script.py", {}, None),                            # a Python session: untouched
+])
+def test_command_line_environment(argv0, env, expected):
+    import os
+    import subprocess
+    import sys
+
+    base = {k: v for k, v in os.environ.items()
+            if k not in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS",
+                         threads.ENV_VAR)}
+    code = (f"import sys; sys.argv = [{argv0!r}]; import bogietrack, os; "
+            "print(os.environ.get('OPENBLAS_NUM_THREADS'))")
+    out = subprocess.run([sys.executable, "-c", code], env={**base, **env}, check=True,
+                         capture_output=True, text=True).stdout.strip()
+    assert out == str(expected)

@@ -10,10 +10,14 @@ Examples
 >>> system = bt.System(bt.presets.bogie("25ANa"), bt.presets.track("hard"))
 """
 
-from . import presets
-from .errors import ParameterError
-from .system import System
-from .threads import blas_threads, set_blas_threads
+from . import threads as _threads
+
+_threads._command_line_environment()   # the bogietrack command: before numpy loads
+
+from . import presets  # noqa: E402
+from .errors import ParameterError  # noqa: E402
+from .system import System  # noqa: E402
+from .threads import blas_threads, set_blas_threads  # noqa: E402
 
 __version__ = "0.1.0"
 
