@@ -25,6 +25,7 @@ import numpy as np
 import scipy.linalg
 
 from .errors import ParameterError, check_number
+from .threads import limited
 
 __all__ = ["WheelsetFE", "fe_natural_frequencies", "FESystemFRF"]
 
@@ -221,6 +222,7 @@ class _FETorsion:
         return self.K, self.M, None
 
 
+@limited
 def fe_natural_frequencies(assembly, omega_max=None, return_vectors=False, zero_tol=1e-14):
     """Natural frequencies of an FE :class:`~bogietrack.eigen.Assembly`.
 
@@ -363,6 +365,7 @@ class FESystemFRF:
             return o + self.torsion.dof_index(key)
         return self.asm.dof_index(ref)
 
+    @limited
     def receptance(self, freqs, force, response):
         """Direct complex receptance, same arguments as :meth:`bogietrack.modal.ModalModel.receptance`.
 

@@ -21,8 +21,10 @@ What a user may set
   ``OPENBLAS_NUM_THREADS`` / ``OMP_NUM_THREADS`` or the library default apply).
 
 Outside bogietrack's routines the caller's own setting is never changed.  The
-finite-element reference model (:mod:`bogietrack.fem`), whose matrices have
-hundreds to thousands of rows, is not limited.  The ``bogietrack`` command is a
+finite-element reference model (:mod:`bogietrack.fem`, 700-900 rows) is limited
+too: its direct FRF was 4x faster with one thread than with two on a loaded
+2-core machine; a user with a large custom FE model and free cores may set
+more threads.  The ``bogietrack`` command is a
 process of its own: there the limit is also put into ``OPENBLAS_NUM_THREADS``,
 ``OMP_NUM_THREADS`` and ``MKL_NUM_THREADS`` (where they are unset) before numpy
 loads, which saves starting the BLAS threads (0.08 s of each command on a 2-core
