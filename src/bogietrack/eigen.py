@@ -44,13 +44,14 @@ from scipy.linalg.lapack import _compute_lwork
 from .errors import ParameterError, check_number
 from .threads import limited
 from .members import (bending_member_clamped_count, bending_member_pole_factor,
-                      bending_member_stiffness, bending_members_stiffness, bending_shape_matrix,
+                      bending_member_stiffness, bending_members_shape_matrices,
+                      bending_members_stiffness, bending_shape_matrix,
                       torsion_member_clamped_count, torsion_member_stiffness,
                       torsion_shape_matrix)
 
 __all__ = [
     "bending_member_stiffness", "bending_member_clamped_count", "bending_shape_matrix",
-    "bending_member_pole_factor", "bending_members_stiffness",
+    "bending_member_pole_factor", "bending_members_stiffness", "bending_members_shape_matrices",
     "torsion_member_stiffness", "torsion_member_clamped_count", "torsion_shape_matrix",
     "negative_count", "DiscreteAttachment", "Assembly", "find_roots", "RootResult",
 ]

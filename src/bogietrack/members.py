@@ -30,7 +30,7 @@ import numpy as np
 
 __all__ = [
     "bending_member_stiffness", "bending_member_clamped_count", "bending_shape_matrix",
-    "bending_member_pole_factor", "bending_members_stiffness",
+    "bending_member_pole_factor", "bending_members_stiffness", "bending_members_shape_matrices",
     "torsion_member_stiffness", "torsion_member_clamped_count", "torsion_shape_matrix",
 ]
 
@@ -318,6 +318,79 @@ def bending_shape_matrix(EI, rhoA, L, omega, x, nder=0):
     Cinv = np.linalg.solve(T, np.diag([1.0, L, 1.0, L]))
     vals = basis(lam, xi, nder)
     return np.array([(vals[n] @ Cinv) / L ** n for n in range(nder + 1)])
+
+
+def bending_members_shape_matrices(EI, rhoA, L, omega, xi, nder=0):
+    """Exact shape functions of many bending members at one frequency, vectorised.
+
+    The form of :func:`bending_shape_matrix` for arrays of members (the same
+    bases and the same end-value system per member), used for the energy
+    quadratures of the mode products.
+
+    Parameters
+    ----------
+    EI, rhoA, L : ndarray, shape (m,)
+        Member data as in :func:`bending_member_stiffness`.
+    omega : float
+        Circular frequency (rad/s).
+    xi : ndarray, shape (m, q)
+        Local coordinates divided by the member length, in ``[0, 1]``.
+    nder : int
+        Highest derivative (with respect to x) returned.
+
+    Returns
+    -------
+    ndarray, shape (m, nder+1, q, 4)
+        ``out[e]`` equals ``bending_shape_matrix(EI[e], rhoA[e], L[e], omega, xi[e] * L[e], nder)``
+        to round-off.
+    """
+    EI, rhoA, L = (np.asarray(a, dtype=float) for a in (EI, rhoA, L))
+    xi = np.asarray(xi, dtype=float)
+    lam = (omega * omega * rhoA / EI) ** 0.25 * L
+    out = np.empty((lam.size, nder + 1, xi.shape[1], 4))
+    for part, basis in ((lam <= 4.0, _krylov_basis_many), (lam > 4.0, _exp_basis_many)):
+        if not np.any(part):
+            continue
+        lp, Lp = lam[part], L[part]
+        ends = basis(lp, np.broadcast_to([0.0, 1.0], (lp.size, 2)), 1)     # (2, g, 2, 4)
+        T = np.stack([ends[0, :, 0], ends[1, :, 0], ends[0, :, 1], ends[1, :, 1]], axis=1)
+        rhs = np.zeros((lp.size, 4, 4))
+        rhs[:, 0, 0] = rhs[:, 2, 2] = 1.0
+        rhs[:, 1, 1] = rhs[:, 3, 3] = Lp
+        Cinv = np.linalg.solve(T, rhs)
+        vals = basis(lp, xi[part], nder)                                     # (nder+1, g, q, 4)
+        out[part] = np.stack([(vals[n] @ Cinv) / (Lp ** n)[:, None, None]
+                              for n in range(nder + 1)], axis=1)
+    return out
+
+
+def _krylov_basis_many(lam, xi, nder):
+    """:func:`_krylov_basis` for arrays: ``lam`` (g,), ``xi`` (g, q) -> (nder+1, g, q, 4)."""
+    q = (lam[:, None] * xi) ** 4
+    P = q[..., None] ** np.arange(_NTERMS)
+    S = [P @ _INVFACT[r] for r in range(4)]
+    base = np.stack([S[0], xi * S[1], xi ** 2 * S[2], xi ** 3 * S[3]], axis=-1)
+    out = [base]
+    l4 = (lam ** 4)[:, None]
+    cur = base
+    for _ in range(nder):
+        cur = np.stack([l4 * cur[..., 3], cur[..., 0], cur[..., 1], cur[..., 2]], axis=-1)
+        out.append(cur)
+    return np.array(out)
+
+
+def _exp_basis_many(lam, xi, nder):
+    """:func:`_exp_basis` for arrays: ``lam`` (g,), ``xi`` (g, q) -> (nder+1, g, q, 4)."""
+    lam2 = lam[:, None]
+    z = lam2 * xi
+    c, s, e1, e2 = np.cos(z), np.sin(z), np.exp(-z), np.exp(-(lam2 - z))
+    out = []
+    cs = [(c, s), (-s, c), (-c, -s), (s, -c)]
+    for n in range(nder + 1):
+        f = lam2 ** n
+        a, b = cs[n % 4]
+        out.append(np.stack([f * a, f * b, f * (-1) ** n * e1, f * e2], axis=-1))
+    return np.array(out)
 
 
 # ----------------------------------------------------------------------------- torsion

@@ -34,8 +34,8 @@ import numpy as np
 
 from .eigen import (Assembly, DiscreteAttachment, bending_member_clamped_count,
                     bending_member_pole_factor,
-                    bending_member_stiffness, bending_members_stiffness,
-                    bending_shape_matrix, find_roots,
+                    bending_member_stiffness, bending_members_shape_matrices,
+                    bending_members_stiffness, bending_shape_matrix, find_roots,
                     torsion_member_clamped_count, torsion_member_stiffness,
                     torsion_shape_matrix)
 from .errors import ParameterError, check_number
@@ -440,17 +440,20 @@ class WheelsetModel:
         ops = cache.get(omega)
         if ops is None:
             ga, gw = _GAUSS
-            Nm, Ns, iu, iw = [], [], [], []
+            _, EI, rhoA, L = self._bending_scatter()
+            xi, wm, ws, iu, iw = [], [], [], [], []
             for m in self.members:
                 yq = m.y0 + 0.5 * m.L * (ga + 1.0)
                 wq = 0.5 * m.L * gw
-                N = bending_shape_matrix(m.EI, m.rhoA, m.L, omega, yq - m.y0, 2)
-                Nm.append(np.sqrt(wq * m.rhoA)[:, None] * N[0])
-                Ns.append(np.sqrt(wq * m.EI)[:, None] * N[2])
+                xi.append((yq - m.y0) / m.L)
+                wm.append(np.sqrt(wq * m.rhoA))
+                ws.append(np.sqrt(wq * m.EI))
                 b = 4 * m.n0
                 iu.append([b, b + 1, b + 4, b + 5])
                 iw.append([b + 2, b + 3, b + 6, b + 7])
-            ops = (np.array(Nm), np.array(Ns), np.array(iu), np.array(iw))
+            N = bending_members_shape_matrices(EI, rhoA, L, omega, np.array(xi), 2)
+            ops = (np.array(wm)[:, :, None] * N[:, 0], np.array(ws)[:, :, None] * N[:, 2],
+                   np.array(iu), np.array(iw))
             if len(cache) >= 256:
                 cache.pop(next(iter(cache)))
             cache[omega] = ops
