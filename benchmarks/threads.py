@@ -8,11 +8,12 @@ environment without OPENBLAS_NUM_THREADS / OMP_NUM_THREADS / MKL_NUM_THREADS /
 BOGIETRACK_BLAS_THREADS; "one thread" adds OPENBLAS_NUM_THREADS=1; with
 --unlimited also BOGIETRACK_BLAS_THREADS=none (the library's limit switched
 off: the behaviour before it existed).  Prints min and median wall time (s)
-and the ratio of the minima.
+and the ratio of the minima, and the median CPU time (user + system, all threads).
 """
 
 import argparse
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -35,12 +36,18 @@ def _env(extra):
     return env
 
 
+def _cpu():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
 def _run(argv, env):
+    """Wall and CPU (user + system) time of one run of the command."""
     exe = Path(sys.executable).with_name("bogietrack")
     cmd = [str(exe)] + argv if exe.exists() else [sys.executable, "-m", "bogietrack.cli"] + argv
-    t = time.perf_counter()
+    c, t = _cpu(), time.perf_counter()
     subprocess.run(cmd, env=env, check=True, stdout=subprocess.DEVNULL)
-    return time.perf_counter() - t
+    return time.perf_counter() - t, _cpu() - c
 
 
 def main():
@@ -54,19 +61,23 @@ def main():
         envs["library limit off"] = _env({"BOGIETRACK_BLAS_THREADS": "none"})
     with tempfile.TemporaryDirectory() as tmp:
         print(f"| command | runs | " + " | ".join(f"{e} min / median (s)" for e in envs)
-              + " | default / one thread |")
-        print("|---|---|" + "---|" * len(envs) + "---|")
+              + " | default / one thread | median CPU, " + " / ".join(envs) + " (s) |")
+        print("|---|---|" + "---|" * len(envs) + "---|---|")
         for name in args.only:
             argv = [a.format(tmp=tmp) for a in COMMANDS[name]]
             times = {e: [] for e in envs}
+            cpu = {e: [] for e in envs}
             for _ in range(args.runs):
                 for e, env in envs.items():
-                    times[e].append(_run(argv, env))
+                    w, c = _run(argv, env)
+                    times[e].append(w)
+                    cpu[e].append(c)
             cells = [f"{min(t):.2f} / {statistics.median(t):.2f}" for t in times.values()]
             ratio = min(times["default"]) / min(times["one thread"])
+            cpus = " / ".join(f"{statistics.median(c):.2f}" for c in cpu.values())
             shown = " ".join(COMMANDS[name]).replace("{tmp}", "DIR")
             print(f"| `bogietrack {shown}` | {args.runs} | " + " | ".join(cells)
-                  + f" | {ratio:.2f} |", flush=True)
+                  + f" | {ratio:.2f} | {cpus} |", flush=True)
 
 
 if __name__ == "__main__":
