@@ -394,3 +394,45 @@ def test_parameter_errors():
         m.dof_index("u@wheel7")
     with pytest.raises(ParameterError):
         DiscreteAttachment("x", ("ws/u@end0",), np.ones((2, 2)))
+
+
+# ------------------------------------------------------------------ vectorised members, LDL (issue 11)
+def _members():
+    from bogietrack import presets
+
+    ws = WheelsetModel(presets.bogie("25ANa").wheelset)
+    return ws, [np.array([getattr(m, k) for m in ws.members]) for k in ("EI", "rhoA", "L")]
+
+
+@pytest.mark.parametrize("omega", [0.0, 30.0, 900.0, 4000.0, 9000.0, 20000.0])
+def test_vectorised_members_equal_scalar(omega):
+    from bogietrack.members import bending_members_shape_matrices, bending_members_stiffness
+
+    ws, (EI, rhoA, L) = _members()
+    K = bending_members_stiffness(EI, rhoA, L, omega)
+    xi = np.linspace(0.0, 1.0, 7)[None, :].repeat(len(L), 0)
+    N = bending_members_shape_matrices(EI, rhoA, L, omega, xi, 2)
+    for e, m in enumerate(ws.members):
+        Ke = bending_member_stiffness(m.EI, m.rhoA, m.L, omega)
+        assert np.max(np.abs(K[e] - Ke)) <= 4e-16 * np.max(np.abs(Ke))
+        Ne = bending_shape_matrix(m.EI, m.rhoA, m.L, omega, xi[e] * m.L, 2)
+        assert np.allclose(N[e], Ne, rtol=1e-13, atol=1e-13 * np.max(np.abs(Ne)))
+
+
+def test_inertia_and_determinant():
+    from bogietrack.eigen import inertia_and_determinant
+
+    rng = np.random.default_rng(7)
+    for t in range(300):
+        n = int(rng.integers(1, 40))
+        A = rng.standard_normal((n, n))
+        A = A + A.T
+        if t % 2:
+            B = rng.standard_normal((n, n))
+            A = A + 1j * (B - B.T)
+        neg, sign, logabs = inertia_and_determinant(A)
+        assert neg == negative_count(A) == int(np.sum(np.linalg.eigvalsh(A) < 0))
+        s_ref, l_ref = np.linalg.slogdet(A)
+        assert sign == np.sign(np.real(s_ref)) and logabs == pytest.approx(l_ref, rel=1e-10, abs=1e-10)
+    A = np.diag([1.0, -2.0, 0.0])
+    assert inertia_and_determinant(A) == (1, 0.0, -math.inf)
