@@ -10,12 +10,16 @@ Examples
 >>> system = bt.System(bt.presets.bogie("25ANa"), bt.presets.track("hard"))
 """
 
-from . import presets
-from ._validation import ParameterError
-from ._system import System
-from ._threads import blas_threads, set_blas_threads
-from .results._io import load
-from ._rerun import rerun, same_result
+from ._threads import command_line_environment
+
+command_line_environment()   # only in the bogietrack command's own process: before numpy loads
+
+from . import presets  # noqa: E402
+from ._validation import ParameterError  # noqa: E402
+from ._system import System  # noqa: E402
+from ._threads import blas_threads, set_blas_threads  # noqa: E402
+from .results._io import load  # noqa: E402
+from ._rerun import rerun, same_result  # noqa: E402
 
 __version__ = "0.1.0"
 

@@ -57,6 +57,7 @@ from scipy.linalg.lapack import dposv as _dposv
 from ..contact import WheelRailContact
 from .._faults import contact_fault
 from ..defaults import WHEELS as WHEEL_NAMES
+from .._threads import limited
 from .._validation import (ParameterError, check_bool, check_curve, check_number, check_run, checked_function,
                            checked_loads)
 from ._modal_equations import RAIL_UNDER, WHEELS, ModalModel
@@ -723,6 +724,7 @@ class Simulation:
         return np.full_like(y, np.nan)
 
     # ------------------------------------------------------------------ run
+    @limited
     def run(self, t_end, *, t_start=0.0, y0=None, n_out=None, method="RK45", rtol=1e-6,
             atol=None, max_step=None):
         """Integrate (3.13) with :func:`scipy.integrate.solve_ivp`.

@@ -25,6 +25,7 @@ import numpy as np
 import scipy.linalg
 
 from ..defaults import V0
+from .._threads import limited
 from .._validation import ParameterError, check_number
 
 __all__ = ["WheelsetFE", "fe_natural_frequencies", "FESystemFRF", "beam_matrices"]
@@ -238,6 +239,7 @@ class _FETorsion:
         return self.K, self.M, None
 
 
+@limited
 def fe_natural_frequencies(assembly, omega_max=None, return_vectors=False, zero_tol=1e-14):
     """Natural frequencies of an FE :class:`~bogietrack.numerics.Assembly`.
 
@@ -381,6 +383,7 @@ class FESystemFRF:
             return o + self.torsion.dof_index(key)
         return self.asm.dof_index(ref)
 
+    @limited
     def receptance(self, freqs, force, response):
         """Direct complex receptance, same arguments as :meth:`bogietrack.analysis.ModalModel.receptance`.
 
