@@ -64,9 +64,9 @@ class System:
             check_parameters(track, "track")
         object.__setattr__(self, "_bogie", bogie)
         object.__setattr__(self, "_track", track)
-        object.__setattr__(self, "_v0", check_number("v0", v0, low=0.0, low_open=True, high=120.0))
+        object.__setattr__(self, "_v0", check_number("v0", v0, low=0.0, low_open=True, high=120.0, scalar=True))
         spin = self._v0 / bogie.wheel.radius if Omega is None else \
-            check_number("Omega", Omega, low=-1e4, high=1e4)
+            check_number("Omega", Omega, low=-1e4, high=1e4, scalar=True)
         object.__setattr__(self, "_Omega", spin)
         object.__setattr__(self, "_cache", {})
         #: Number of times each expensive part was built (``{"modal_model": n, ...}``).
@@ -175,7 +175,7 @@ class System:
         from .analysis import ModalModel
 
         self._need_track("the modal model")
-        fb = check_number("basis_f_max", basis_f_max, low=1.0, high=5000.0)
+        fb = check_number("basis_f_max", basis_f_max, low=1.0, high=5000.0, scalar=True)
         creep = check_bool("creep", creep)
         return self._cached(("modal_model", fb, creep), lambda: ModalModel(
             self._bogie, self._track, v0=self._v0, basis_f_max=fb, Omega=self._Omega, creep=creep))
@@ -231,8 +231,8 @@ class System:
         """
         from .analysis import modes_result
 
-        fb = check_number("bending_f_max", bending_f_max, low=1.0, high=2000.0)
-        ft = check_number("torsion_f_max", torsion_f_max, low=1.0, high=5000.0)
+        fb = check_number("bending_f_max", bending_f_max, low=1.0, high=2000.0, scalar=True)
+        ft = check_number("torsion_f_max", torsion_f_max, low=1.0, high=5000.0, scalar=True)
         cd = None
         if campbell is not None:
             cd = np.atleast_1d(check_number("campbell", campbell, low=0.0, high=1e4))
@@ -267,8 +267,8 @@ class System:
         from .bogie import single_wheelset_modes
         from .results import WheelsetModesResult
 
-        fb = check_number("bending_f_max", bending_f_max, low=1.0, high=2000.0)
-        ft = check_number("torsion_f_max", torsion_f_max, low=1.0, high=5000.0)
+        fb = check_number("bending_f_max", bending_f_max, low=1.0, high=2000.0, scalar=True)
+        ft = check_number("torsion_f_max", torsion_f_max, low=1.0, high=5000.0, scalar=True)
         free = check_bool("free", free)
         if springs is not None and (free or len(springs) != 2):
             raise ParameterError("springs", springs, "two stiffnesses (kz, kx) and only with free=False")
@@ -322,7 +322,7 @@ class System:
             if freqs.size > 1_000_000:
                 raise ParameterError("freqs", f"{freqs.size} frequencies", "at most 1000000")
         f_top = defaults.FRF_F_MAX if freqs is None else float(freqs.max())
-        fb = check_number("basis_f_max", basis_f_max, low=1.0, high=5000.0)
+        fb = check_number("basis_f_max", basis_f_max, low=1.0, high=5000.0, scalar=True)
         if fb < f_top:
             raise ParameterError("basis_f_max", fb, f"the modal basis must cover the band asked: allowed "
                                  f"[{f_top:g}, 5000] Hz for frequencies up to {f_top:g} Hz")
@@ -381,9 +381,16 @@ class System:
         # the cheap checks before the modal model is built
         check_run(t_end, **(run or {}))
         self._need_track("simulate")
-        check_number("basis_f_max", basis_f_max, low=1.0, high=5000.0)
+        check_number("basis_f_max", basis_f_max, low=1.0, high=5000.0, scalar=True)
         check_curve(options.get("curve_radius", float("inf")), options.get("cant", 0.0), self._v0,
                     self._track.rail_spacing, self._bogie.cg_height)
+        for name, allowed in (("hertz", ("nonlinear", "linear")), ("creep", ("nonlinear", "linear", "none")),
+                              ("creep_law", ("strip", "polach", "she"))):
+            if name in options:
+                check_choice(name, options[name], allowed)
+        for name in ("parametric", "unbalance"):
+            if name in options:
+                check_bool(name, options[name])
         res = self.simulation(basis_f_max=basis_f_max, **options).run(t_end, **(run or {}))
         opts = {k: (v if isinstance(v, (int, float, str, bool, type(None))) else repr(v))
                 for k, v in options.items()}

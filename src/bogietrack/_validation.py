@@ -39,7 +39,7 @@ class ParameterError(ValueError):
 
 
 def check_number(name, value, *, low=None, high=None, low_open=False, high_open=False,
-                 allow_inf=False):
+                 allow_inf=False, scalar=False):
     """Check that a scalar or array is finite (or +inf if allowed) and within bounds.
 
     Parameters
@@ -54,6 +54,8 @@ def check_number(name, value, *, low=None, high=None, low_open=False, high_open=
         Whether the corresponding bound is excluded.
     allow_inf : bool
         Whether ``+inf`` is accepted (for example for a rigid fit).
+    scalar : bool
+        Refuse arrays and lists (a single number is expected).
 
     Returns
     -------
@@ -74,6 +76,8 @@ def check_number(name, value, *, low=None, high=None, low_open=False, high_open=
         raise ParameterError(name, value, "must be a real number") from None
     if isinstance(value, bool) or (arr.dtype == bool):
         raise ParameterError(name, value, "must be a real number, not a boolean")
+    if scalar and arr.ndim != 0:
+        raise ParameterError(name, value, "must be a single real number")
     lo = "-inf" if low is None else f"{low:g}"
     hi = "inf" if high is None else f"{high:g}"
     rng = f"allowed range {'(' if low_open or low is None else '['}{lo}, {hi}{')' if high_open or high is None else ']'}"
@@ -425,16 +429,16 @@ def check_run(t_end, t_start=0.0, method="RK45", rtol=1e-6, atol=None, n_out=Non
     dict
         The checked values.
     """
-    t_start = check_number("t_start", t_start, low=0.0, high=100.0)
-    t_end = check_number("t_end", t_end, low=t_start, low_open=True, high=100.0)
+    t_start = check_number("t_start", t_start, low=0.0, high=100.0, scalar=True)
+    t_end = check_number("t_end", t_end, low=t_start, low_open=True, high=100.0, scalar=True)
     method = check_choice("method", method, SOLVER_METHODS)
-    rtol = check_number("rtol", rtol, low=1e-10, high=1e-3)
+    rtol = check_number("rtol", rtol, low=1e-10, high=1e-3, scalar=True)
     if atol is not None and not hasattr(atol, "__len__"):
-        atol = check_number("atol", atol, low=0.0, low_open=True, high=1.0)
+        atol = check_number("atol", atol, low=0.0, low_open=True, high=1.0, scalar=True)
     if n_out is not None:
         n_out = count_check("n_out", n_out, 2, 10_000_000)
     if max_step is not None:
-        max_step = check_number("max_step", max_step, low=0.0, low_open=True)
+        max_step = check_number("max_step", max_step, low=0.0, low_open=True, scalar=True)
     return {"t_end": t_end, "t_start": t_start, "method": method, "rtol": rtol, "atol": atol,
             "n_out": n_out, "max_step": max_step}
 
@@ -468,10 +472,10 @@ def check_curve(curve_radius, cant, v0, rail_spacing, cg_height):
         acceleration exceeds the static wheel load (``|a| >= g a / (2 h)``): the
         inner wheels would lift off.
     """
-    R0 = float(check_number("curve_radius", curve_radius, allow_inf=True))
+    R0 = float(check_number("curve_radius", curve_radius, allow_inf=True, scalar=True))
     if R0 == 0.0 or (math.isinf(R0) and R0 < 0):
         raise ParameterError("curve_radius", R0, "non-zero (m), +inf for straight track")
-    cant = check_number("cant", cant, low=0.0, high=0.25)
+    cant = check_number("cant", cant, low=0.0, high=0.25, scalar=True)
     if math.isinf(R0):
         if cant != 0.0:
             raise ParameterError("cant", cant, "only on a curve (a finite curve_radius); 0 on straight track")

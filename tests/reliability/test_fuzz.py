@@ -151,8 +151,8 @@ FLOAT = st.one_of(
 
 
 def num(lo, hi):
-    """Mostly in the allowed range, sometimes anything (FLOAT)."""
-    return st.one_of(st.floats(lo, hi).map(repr), st.floats(lo, hi).map(repr), FLOAT)
+    """Two times in three in the allowed range, else anything (FLOAT)."""
+    return st.integers(0, 2).flatmap(lambda k: st.floats(lo, hi).map(repr) if k else FLOAT)
 
 
 INT = st.one_of(st.integers(-10**6, 10**6).map(str), st.sampled_from(["0", "1", "2", "11", "1.5", "x", ""]))
@@ -376,25 +376,35 @@ ANY = st.one_of(st.none(), st.booleans(), st.integers(-10, 10**6), st.floats(all
                 st.just({}))
 
 
+def mostly(valid):
+    """Three times in four a valid value, else anything (not st.one_of, which flattens ANY's branches)."""
+    return st.integers(0, 3).flatmap(lambda k: valid if k else ANY)
+
+
 @st.composite
 def api_call(draw):
     kind = draw(st.sampled_from(["frf", "simulate"]))
     if kind == "frf":
-        freqs = draw(st.one_of(st.lists(st.floats(0.5, 300.0), min_size=1, max_size=6), ANY))
-        kw = {"wheel": draw(st.one_of(st.sampled_from(bt.defaults.WHEELS), ANY)),
-              "residual": draw(st.one_of(st.booleans(), ANY)),
-              "formula": draw(st.one_of(st.sampled_from(["complex", "paper"]), ANY))}
+        freqs = draw(mostly(st.lists(st.floats(0.5, 300.0), min_size=1, max_size=6)))
+        kw = {"wheel": draw(mostly(st.sampled_from(bt.defaults.WHEELS))),
+              "residual": draw(mostly(st.booleans())),
+              "formula": draw(mostly(st.sampled_from(["complex", "paper"])))}
         return kind, (freqs,), {k: v for k, v in kw.items() if draw(st.booleans())}
-    t_end = draw(st.one_of(st.floats(1e-4, 2e-3), ANY))
-    kw = {"hertz": draw(st.one_of(st.sampled_from(["nonlinear", "linear"]), ANY)),
-          "creep": draw(st.one_of(st.sampled_from(["nonlinear", "linear", "none"]), ANY)),
-          "parametric": draw(st.one_of(st.booleans(), ANY)), "unbalance": draw(st.one_of(st.booleans(), ANY)),
-          "curve_radius": draw(st.one_of(st.floats(-8000.0, 8000.0), ANY)),
-          "cant": draw(st.one_of(st.floats(0.0, 0.2), ANY)),
-          "run": draw(st.one_of(st.fixed_dictionaries({}, optional={
-              "rtol": st.one_of(st.floats(1e-9, 1e-4), ANY), "n_out": st.one_of(st.integers(2, 50), ANY),
-              "method": st.one_of(st.sampled_from(["RK45", "DOP853", "LSODA"]), ANY)}), ANY))}
-    return kind, (t_end,), {k: v for k, v in kw.items() if draw(st.booleans())}
+    t_end = draw(mostly(st.floats(1e-4, 2e-3)))
+    kw = {"hertz": draw(mostly(st.sampled_from(["nonlinear", "linear"]))),
+          "creep": draw(mostly(st.sampled_from(["nonlinear", "linear", "none"]))),
+          "parametric": draw(mostly(st.booleans())), "unbalance": draw(mostly(st.booleans())),
+          "run": draw(mostly(st.fixed_dictionaries({}, optional={
+              "rtol": mostly(st.floats(1e-9, 1e-4)), "n_out": mostly(st.integers(2, 50)),
+              "method": mostly(st.sampled_from(["RK45", "DOP853", "LSODA"]))})))}
+    kw = {k: v for k, v in kw.items() if draw(st.booleans())}
+    curve = draw(st.sampled_from(["straight", "curve", "any"]))
+    if curve == "curve":
+        kw["curve_radius"] = draw(st.sampled_from([-1.0, 1.0])) * draw(st.floats(150.0, 8000.0))
+        kw["cant"] = draw(st.floats(0.0, 0.2))
+    elif curve == "any":
+        kw["curve_radius"], kw["cant"] = draw(ANY), draw(ANY)
+    return kind, (t_end,), kw
 
 
 def _check_api(system, call):
