@@ -41,12 +41,15 @@ PAPER_FIGURES = {
 }
 
 #: Settings of each level: simulated time (s), modal basis of the FRF and the
-#: simulations (Hz), FRF step (Hz), receptance points.  ``"full"`` is the paper's
+#: simulations (Hz), FRF step (Hz), receptance points, range of the bending modes (Hz).  ``"full"`` is the paper's
 #: setting (the library defaults); ``"quick"`` finishes in about a minute.
 LEVELS = {
-    "full": {"t_end": 0.5, "basis_f_max": defaults.BASIS_F_MAX, "frf_df": 1.0, "receptance_points": None},
-    "quick": {"t_end": 0.12, "basis_f_max": 600.0, "frf_df": 1.0, "receptance_points": 200},
-    "smoke": {"t_end": 0.02, "basis_f_max": 150.0, "frf_df": 5.0, "receptance_points": 40},
+    "full": {"t_end": 0.5, "basis_f_max": defaults.BASIS_F_MAX, "frf_df": 1.0, "receptance_points": None,
+             "bending_f_max": defaults.BENDING_F_MAX},
+    "quick": {"t_end": 0.12, "basis_f_max": 600.0, "frf_df": 1.0, "receptance_points": 200,
+              "bending_f_max": defaults.BENDING_F_MAX},
+    "smoke": {"t_end": 0.01, "basis_f_max": 100.0, "frf_df": 5.0, "receptance_points": 30,
+              "bending_f_max": 100.0},
 }
 
 _SIMS = {  # figure: (track, v0, curve radius, cant)
@@ -171,9 +174,10 @@ def paper_report(out, level="quick", progress=None):
     tick("tracks")
 
     # --- Figs. 6, 7: natural vibrations
-    modes = system("hard", Omega=defaults.PAPER_SPIN).modes(bending_f_max=defaults.BENDING_F_MAX,
-                                                              torsion_f_max=defaults.TORSION_F_MAX)
-    figs[6]["rows"].append(_row("bending eigenmodes 0-250 Hz", 25, len(modes.bending)))
+    fb = cfg["bending_f_max"]
+    modes = system("hard", Omega=defaults.PAPER_SPIN).modes(bending_f_max=fb, torsion_f_max=defaults.TORSION_F_MAX)
+    if fb == 250.0:
+        figs[6]["rows"].append(_row("bending eigenmodes 0-250 Hz", 25, len(modes.bending)))
     for m in modes.paper_match():
         figs[6]["rows"].append(_row(f"f{m['mode']}", m["paper_hz"], m["f_hz"], "Hz", m["description"] or ""))
     p = out / "figures" / "fig06.png"
