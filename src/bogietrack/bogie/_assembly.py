@@ -39,7 +39,7 @@ from ..numerics import Assembly, DiscreteAttachment
 from .._validation import ParameterError, check_number
 
 __all__ = ["TrackBlock", "frame_attachment", "suspension_matrix", "track_attachment", "bogie_bending_assembly",
-           "lateral_bogie_modes", "FRAME_DOFS"]
+           "lateral_bogie_modes", "FRAME_DOFS", "LATERAL_BOGIE_NAMES", "lateral_bogie_matrices"]
 
 FRAME_DOFS = ("z", "x", "roll", "pitch", "yaw")
 
@@ -302,3 +302,63 @@ def lateral_bogie_modes(model, bogie, *, include_boxes=True):
         _spring(K, sec.kx, [(1, eta)])
     lam, V = scipy.linalg.eigh(K, M)
     return np.sqrt(np.clip(lam, 0.0, None)) / (2 * math.pi), V, names, M, K
+
+
+#: Lateral coordinates of the bogie in the time simulation, (3.3)/(3.6)_2 (no frame yaw).
+LATERAL_BOGIE_NAMES = ("y_5B", "y_61L", "y_61R", "y_71W", "y_62L", "y_62R", "y_72W")
+
+
+def lateral_bogie_matrices(model, bogie, *, include_boxes=True):
+    """``M_W, D_W, K_W`` of the bogie's lateral coordinates, (3.3) and (3.6)_2.
+
+    Coordinates :data:`LATERAL_BOGIE_NAMES`: frame ``y_5B``; per wheelset l the
+    wheels ``y_6lL, y_6lR`` on their axial membrane stiffness
+    (``Ring.axial_stiffness``) and the axle with the brake disks (axially rigid
+    membranes, Sec. 2) and the axle boxes, ``y_7lW``.  Primary lateral spring and
+    damper ``ky, dy`` per axle box between axle and frame; secondary ``ky, dy`` per
+    side between frame and the car body of infinite inertia (Sec. 2).
+
+    Parameters
+    ----------
+    model : bogietrack.wheelset.WheelsetModel
+    bogie : bogietrack.params.Bogie
+    include_boxes : bool
+        Add the axle-box masses to ``y_7lW``.
+
+    Returns
+    -------
+    M, D, K : ndarray (7, 7)
+        Symmetric; ``M`` positive definite, ``K`` positive definite (the
+        secondary springs hold the frame).
+
+    Raises
+    ------
+    ParameterError
+        If a wheel is axially rigid (the paper's wheels are on membranes) or
+        the wheelset has not exactly two wheels.
+    """
+    pri, sec = bogie.primary, bogie.secondary
+    wheels = [r for r in model.wheelset.rings if r.kind == "wheel"]
+    disks = [r for r in model.wheelset.rings if r.kind == "disk"]
+    if len(wheels) != 2:
+        raise ParameterError("wheelset.rings", len(wheels), "exactly two wheels")
+    for w in wheels:
+        check_number("wheel.axial_stiffness", w.axial_stiffness, low=0.0, low_open=True)
+    m7 = model.axle_mass + sum(d.mass for d in disks) + (2 * model.wheelset.axle_box.mass
+                                                         if include_boxes else 0.0)
+    n = len(LATERAL_BOGIE_NAMES)
+    M, D, K = np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, n))
+    M[0, 0] = bogie.frame.mass
+    for l in (0, 1):
+        iL, iR, iW = 1 + 3 * l, 2 + 3 * l, 3 + 3 * l
+        M[iW, iW] = m7
+        for i, wh in ((iL, wheels[0]), (iR, wheels[1])):
+            M[i, i] = wh.mass
+            _spring(K, wh.axial_stiffness, [(i, 1.0), (iW, -1.0)])
+        for _ in ("box0", "box1"):
+            _spring(K, pri.ky, [(iW, 1.0), (0, -1.0)])
+            _spring(D, pri.dy, [(iW, 1.0), (0, -1.0)])
+    for _ in ("left", "right"):
+        _spring(K, sec.ky, [(0, 1.0)])
+        _spring(D, sec.dy, [(0, 1.0)])
+    return M, D, K

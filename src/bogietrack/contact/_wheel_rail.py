@@ -1,4 +1,4 @@
-"""Wheel-rail contact: Hertz normal contact, flange fillet, the paper's contact functions.
+"""Wheel-rail contact as the time simulation sees it: the paper's contact functions and the contact object.
 
 Implements the contact interface of the paper (Szolc, Sec. 2 and Sec. 3):
 
@@ -26,338 +26,16 @@ All quantities are SI.  See ``docs/contact.md``.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
-from scipy.special import ellipe, ellipk
 
-from ._creep import CLOSED_LAWS, FAST_LAWS, METHODS_TEXT, as_float_array, check_poisson, scalar_or_array, strip_matrix, strip_contact, strip_rows, strip_sums, creep_forces, fast_creep_forces, fastsim, linear_creep_forces, saturation_coefficient
+from ._creep import CLOSED_LAWS, FAST_LAWS, METHODS_TEXT, as_float_array, strip_matrix, strip_contact, strip_rows, strip_sums, fastsim, saturation_coefficient
 from .._validation import ParameterError, check_number
 from ._kalker import kalker_coefficients
+from ._normal import check_geometry, hertz, hertz_unit, unilateral_hertz
+from ._flange import contact_angle, lateral_contact_stiffness
 
-__all__ = [
-    "HertzContact", "hertz", "hertz_normal_force", "unilateral_hertz", "static_hertz", "kalker_coefficients",
-    "linear_creep_forces", "fastsim", "fast_creep_forces", "creep_forces",
-    "saturation_coefficient", "flange_slope", "lateral_contact_stiffness",
-    "contact_angle", "paper_constants", "paper_contact_functions",
-    "WheelRailContact",
-]
-
-
-# ---------------------------------------------------------------------------
-# Normal contact (Hertz), exact solution with complete elliptic integrals
-# ---------------------------------------------------------------------------
-
-def _ratio_function(k):
-    """B/A of the Hertz ellipse with axis ratio k = minor/major (A along major)."""
-    m = 1.0 - k * k
-    kk, ee = ellipk(m), ellipe(m)
-    return (ee / (k * k) - kk) / (kk - ee)
-
-
-def _shape(r):
-    """Axis ratio k in (0, 1] for half-curvature ratio r = B/A >= 1 (vectorised bisection)."""
-    r = np.asarray(r, dtype=float)
-    lo = np.full(r.shape, np.log(1e-7))
-    hi = np.zeros(r.shape)
-    circ = r <= 1.0 + 1e-12
-    for _ in range(64):  # bisection in log k; f decreases with k
-        mid = 0.5 * (lo + hi)
-        kmid = np.exp(mid)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            f = _ratio_function(np.minimum(kmid, 1.0 - 1e-15))
-        big = f > r
-        lo = np.where(big, mid, lo)
-        hi = np.where(big, hi, mid)
-    k = np.exp(0.5 * (lo + hi))
-    return np.where(circ, 1.0, k)
-
-
-def _k_minus_e_over_m(m):
-    """(K(m) - E(m)) / m, with its series near the circle m -> 0."""
-    m = np.asarray(m, dtype=float)
-    small = m < 1e-6
-    ms = np.where(small, 1.0, m)
-    direct = (ellipk(ms) - ellipe(ms)) / ms
-    series = np.pi / 4.0 * (1.0 + 3.0 * m / 8.0 + 15.0 * m * m / 64.0)
-    return np.where(small, series, direct)
-
-
-@dataclass(frozen=True)
-class HertzContact:
-    """Result of :func:`hertz` (SI units, arrays broadcast like the inputs).
-
-    Attributes
-    ----------
-    a, b : semi-axes in the rolling and the lateral direction (m).
-    approach : normal approach (mutual compression) :math:`\\delta` (m).
-    p0 : peak pressure :math:`3Q/(2\\pi ab)` (Pa).
-    stiffness : normal contact stiffness :math:`k_C = dQ/d\\delta = 3Q/(2\\delta)` (N/m).
-    m, n : Hertz coefficients of the paper's Sec. 3,
-        :math:`a = m\\,[3(1-\\nu^2)Q/(E\\Sigma\\rho)]^{1/3}`, ``b`` likewise with ``n``,
-        :math:`\\Sigma\\rho` the sum of the four principal curvatures.
-    a_over_b : ratio a/b (independent of the load).
-    """
-
-    a: np.ndarray
-    b: np.ndarray
-    approach: np.ndarray
-    p0: np.ndarray
-    stiffness: np.ndarray
-    m: np.ndarray
-    n: np.ndarray
-    a_over_b: np.ndarray
-
-
-def _hertz_unit(wheel_radius, rail_radius, E, nu, wheel_transverse_radius):
-    """Shape constants at unit load: a1, b1 (m N^-1/3), delta1 (m N^-2/3), e_star, rho_sum."""
-    ax = 0.5 / wheel_radius                         # half-curvature, rolling direction
-    by = 0.5 * (1.0 / rail_radius + 1.0 / wheel_transverse_radius)  # lateral
-    e_star = E / (2.0 * (1.0 - nu * nu))            # identical materials
-    small, large = np.minimum(ax, by), np.maximum(ax, by)
-    k = _shape(large / small)
-    m = 1.0 - k * k
-    major = (3.0 * _k_minus_e_over_m(m) / (2.0 * np.pi * e_star * small)) ** (1.0 / 3.0)
-    minor = k * major
-    p01 = 3.0 / (2.0 * np.pi * major * minor)
-    delta1 = p01 * minor * ellipk(m) / e_star
-    x_is_major = ax <= by                          # smaller curvature -> longer axis
-    a1 = np.where(x_is_major, major, minor)
-    b1 = np.where(x_is_major, minor, major)
-    return a1, b1, delta1, e_star, 2.0 * (ax + by)
-
-
-def _check_geometry(wheel_radius, rail_radius, E, nu, wheel_transverse_radius):
-    r0 = check_number("wheel_radius", wheel_radius, low=0.0, low_open=True)
-    rr = check_number("rail_radius", rail_radius, low=0.0, low_open=True)
-    e = check_number("E", E, low=0.0, low_open=True)
-    n = check_poisson("nu", nu)
-    rw = check_number("wheel_transverse_radius", wheel_transverse_radius, allow_inf=True)
-    rw_a = as_float_array(rw)
-    if np.any(rw_a == 0.0):
-        raise ParameterError("wheel_transverse_radius", 0.0,
-                             "must be nonzero (inf for a conical tread, < 0 if concave)")
-    with np.errstate(divide="ignore"):
-        lat = 1.0 / as_float_array(rr) + 1.0 / rw_a
-    if np.any(lat <= 0.0):
-        raise ParameterError("wheel_transverse_radius", rw,
-                             "concave wheel radius must exceed the rail radius in magnitude")
-    return r0, rr, e, n, rw
-
-
-def hertz(load, wheel_radius, rail_radius, E, nu, wheel_transverse_radius=np.inf):
-    """Hertzian contact ellipse of a wheel on a rail head (exact elliptic-integral solution).
-
-    Parameters
-    ----------
-    load : float or array_like
-        Normal force :math:`Q \\ge 0` (N).
-    wheel_radius : float or array_like
-        Rolling radius :math:`r_0 > 0` (m); curvature in the rolling direction.
-    rail_radius : float or array_like
-        Transverse radius of the rail head :math:`r_r > 0` (m).
-    E : float or array_like
-        Young's modulus of wheel and rail (Pa), same material for both.
-    nu : float or array_like
-        Poisson's ratio, ``0 <= nu < 0.5``.
-    wheel_transverse_radius : float or array_like, optional
-        Transverse radius of the wheel profile (m); ``inf`` for the conical
-        tread of the paper (default), negative for a concave (worn) profile.
-
-    Returns
-    -------
-    HertzContact
-        ``a`` (rolling direction), ``b``, ``approach``, ``p0``, ``stiffness``,
-        ``m``, ``n``, ``a_over_b``.
-
-    Notes
-    -----
-    Half-curvatures :math:`A = 1/(2r_0)`, :math:`B = (1/r_r + 1/R_w)/2`,
-    :math:`E^* = E/(2(1-\\nu^2))`.  With :math:`k` the minor/major axis ratio
-    and :math:`e^2 = 1 - k^2`, :math:`k` solves
-    :math:`B/A = (E(e)/k^2 - K(e))/(K(e) - E(e))` (for :math:`A \\le B`), the
-    major semi-axis is :math:`[3Q(K-E)/(2\\pi E^* A e^2)]^{1/3}` and the approach
-    :math:`\\delta = p_0 b K(e)/E^*` (K. L. Johnson, *Contact Mechanics*,
-    1985, Sec. 4.2, Hertz theory of elliptical contact).  The stiffness
-    :math:`k_C = dQ/d\\delta = 3Q/(2\\delta)` is the
-    :math:`k_{Cp}(Q)` of the paper (Sec. 2, eqs. (2.3), (3.2)).
-    """
-    q = check_number("load", load, low=0.0)
-    r0, rr, e, n, rw = _check_geometry(wheel_radius, rail_radius, E, nu, wheel_transverse_radius)
-    q, r0, rr, e, n, rw = np.broadcast_arrays(*(as_float_array(v) for v in (q, r0, rr, e, n, rw)))
-    a1, b1, d1, _, rho = _hertz_unit(r0, rr, e, n, rw)
-    q13 = np.cbrt(q)
-    a, b = a1 * q13, b1 * q13
-    approach = d1 * q13 * q13
-    with np.errstate(invalid="ignore", divide="ignore"):
-        p0 = np.where(q > 0, 3.0 * q / (2.0 * np.pi * a * b), 0.0)
-    stiffness = 1.5 * q13 / d1
-    scale = (3.0 * (1.0 - n * n) / (e * rho)) ** (1.0 / 3.0)
-    vals = (a, b, approach, p0, stiffness, a1 / scale, b1 / scale, a1 / b1)
-    if q.ndim == 0:
-        vals = tuple(float(v) for v in vals)
-    return HertzContact(*vals)
-
-
-def hertz_normal_force(approach, wheel_radius, rail_radius, E, nu,
-                       wheel_transverse_radius=np.inf):
-    """Unilateral Hertz law: normal force and stiffness from the approach.
-
-    Parameters
-    ----------
-    approach : float or array_like
-        Mutual compression :math:`\\delta` (m); ``<= 0`` means separation.
-    wheel_radius, rail_radius, E, nu, wheel_transverse_radius
-        As in :func:`hertz`.
-
-    Returns
-    -------
-    Q, k_C : numpy.ndarray or float
-        :math:`Q = (\\delta/\\delta_1)^{3/2}` and :math:`k_C = dQ/d\\delta`;
-        both are exactly 0 when the wheel separates from the rail
-        (:math:`\\delta \\le 0`), the unilateral constraint of the paper, Sec. 2.
-    """
-    d = check_number("approach", approach)
-    r0, rr, e, n, rw = _check_geometry(wheel_radius, rail_radius, E, nu, wheel_transverse_radius)
-    scalar = all(np.ndim(v) == 0 for v in (d, r0, rr, e, n, rw))
-    d, r0, rr, e, n, rw = np.broadcast_arrays(*(as_float_array(v) for v in (d, r0, rr, e, n, rw)))
-    _, _, d1, _, _ = _hertz_unit(r0, rr, e, n, rw)
-    q, k = unilateral_hertz(d, d1)
-    return scalar_or_array(q, scalar), scalar_or_array(k, scalar)
-
-
-def unilateral_hertz(approach, approach_coefficient, stiffness=True):
-    """The unilateral Hertz law, the one implementation every part uses.
-
-    Parameters
-    ----------
-    approach : float or numpy.ndarray
-        Mutual compression :math:`\\delta` (m); ``<= 0`` is separation.
-    approach_coefficient : float or numpy.ndarray
-        :math:`\\delta_1` (m N^(-2/3)) of :func:`hertz`: :math:`\\delta = \\delta_1 Q^{2/3}`.
-    stiffness : bool
-        Also return :math:`k_C = dQ/d\\delta`.
-
-    Returns
-    -------
-    Q : numpy.ndarray or float
-        :math:`Q = (\\delta^+/\\delta_1)^{3/2}` (N), 0 on separation.
-    k_C : numpy.ndarray or float
-        Only with ``stiffness``: :math:`\\tfrac32 \\sqrt{\\delta^+}/\\delta_1^{3/2}` (N/m).
-    """
-    dp = np.maximum(approach, 0.0)
-    q = (dp / approach_coefficient) ** 1.5
-    if not stiffness:
-        return q
-    return q, 1.5 * np.sqrt(dp) / approach_coefficient ** 1.5
-
-
-def static_hertz(bogie, track, load=None):
-    """Hertz contact of a wheel of ``bogie`` on the rail of ``track`` at the static wheel load.
-
-    Parameters
-    ----------
-    bogie : Bogie
-        Supplies the rolling radius, the tread's transverse radius and the
-        static wheel load.
-    track : Track
-        Supplies the rail head radius and the rail material (E, nu).
-    load : float, optional
-        Normal load (N) instead of ``bogie.static_wheel_load``.
-
-    Returns
-    -------
-    HertzContact
-        Its ``stiffness`` is the mean Hertz stiffness :math:`\\hat k_C` of (3.5).
-    """
-    q = bogie.static_wheel_load if load is None else load
-    return hertz(q, bogie.wheel.radius, track.rail.head_radius, track.rail.E, track.rail.nu,
-                 bogie.wheel.transverse_radius)
-
-
-# ---------------------------------------------------------------------------
-# Flange-fillet transition, eq. (2.3)
-# ---------------------------------------------------------------------------
-
-def flange_slope(dy, dy0, cone_angle, a_p, b_p):
-    """Slope :math:`\\alpha_p(\\Delta y)` of the contact-point trajectory, paper eq. (2.3).
-
-    Parameters
-    ----------
-    dy : float or array_like
-        Lateral wheel-rail displacement :math:`\\Delta y_p` from the nominal position (m).
-    dy0 : float or array_like
-        :math:`\\Delta y_{0p} = y_{0p} - y_{fp}`, start of the flange fillet (m).
-    cone_angle : float or array_like
-        Nominal cone angle :math:`\\delta` (rad), ``0 <= delta < pi/2``.
-    a_p, b_p : float or array_like
-        Profile shape parameters of (2.3) (m), ``> 0``.
-
-    Returns
-    -------
-    alpha : numpy.ndarray or float
-        :math:`\\delta\\,a_p b_p/((\\Delta y - \\Delta y_0 + a_p)(\\Delta y - \\Delta y_0 + b_p))`.
-
-    Raises
-    ------
-    ParameterError
-        If ``dy - dy0 <= -min(a_p, b_p)`` (beyond the pole of the fitted trajectory).
-    """
-    dy = check_number("dy", dy)
-    dy0 = check_number("dy0", dy0)
-    d = check_number("cone_angle", cone_angle, low=0.0, high=np.pi / 2, high_open=True)
-    ap = check_number("a_p", a_p, low=0.0, low_open=True)
-    bp = check_number("b_p", b_p, low=0.0, low_open=True)
-    u = as_float_array(dy) - as_float_array(dy0)
-    if np.any(u + np.minimum(ap, bp) <= 0.0):
-        raise ParameterError("dy", dy, "dy - dy0 > -min(a_p, b_p) (pole of eq. (2.3))")
-    return d * ap * bp / ((u + ap) * (u + bp))
-
-
-def lateral_contact_stiffness(normal_stiffness, dy, dy0, cone_angle, a_p, b_p):
-    """Lateral elastic contact stiffness :math:`k_A(Q, \\Delta y)` of eq. (2.3).
-
-    Parameters
-    ----------
-    normal_stiffness : float or array_like
-        :math:`k_C(Q) \\ge 0` (N/m), e.g. ``hertz(...).stiffness``.
-    dy, dy0, cone_angle, a_p, b_p
-        As in :func:`flange_slope`.
-
-    Returns
-    -------
-    k_A : numpy.ndarray or float
-        :math:`k_C \\sin(\\arctan(\\alpha_p(\\Delta y) - \\tan\\delta))` for
-        :math:`|\\Delta y| \\ge |\\Delta y_0|` and 0 for :math:`|\\Delta y| < |\\Delta y_0|`,
-        as printed in eq. (2.3).
-    """
-    kc = check_number("normal_stiffness", normal_stiffness, low=0.0)
-    alpha = flange_slope(dy, dy0, cone_angle, a_p, b_p)
-    active = np.abs(as_float_array(dy)) >= np.abs(as_float_array(dy0))
-    ka = np.where(active, kc * np.sin(np.arctan(alpha - np.tan(cone_angle))), 0.0)
-    return scalar_or_array(ka, np.ndim(ka) == 0)
-
-
-def contact_angle(dy, dy0, cone_angle, a_p, b_p):
-    """Contact angle :math:`\\delta_{li}(\\Delta y)` used in the spin micro-slip (paper Sec. 3).
-
-    Parameters
-    ----------
-    dy, dy0, cone_angle, a_p, b_p
-        As in :func:`flange_slope`.
-
-    Returns
-    -------
-    delta : numpy.ndarray or float
-        ``cone_angle`` on the conical tread (:math:`|\\Delta y| < |\\Delta y_0|`),
-        :math:`\\arctan\\alpha_p(\\Delta y)` in the flange fillet (continuous at
-        :math:`\\Delta y_0` to :math:`O(\\delta^3)`).  Not printed in the paper:
-        an interpretation (docs/contact.md).
-    """
-    alpha = flange_slope(dy, dy0, cone_angle, a_p, b_p)
-    active = np.abs(as_float_array(dy)) >= np.abs(as_float_array(dy0))
-    out = np.where(active, np.arctan(alpha), cone_angle)
-    return scalar_or_array(out, np.ndim(out) == 0)
+__all__ = ["paper_constants", "paper_contact_functions", "WheelRailContact"]
 
 
 # ---------------------------------------------------------------------------
@@ -449,7 +127,7 @@ def paper_contact_functions(load, long_velocity, dy, dy_rate, *, v0, zeta, wheel
     v0 = check_number("v0", v0, low=0.0, low_open=True)
     if np.any(~np.isin(as_float_array(zeta), (-1.0, 1.0))):
         raise ParameterError("zeta", zeta, "-1 (left wheel) or +1 (right wheel)")
-    r0, rr, e, n_, _ = _check_geometry(wheel_radius, rail_radius, E, nu, np.inf)
+    r0, rr, e, n_, _ = check_geometry(wheel_radius, rail_radius, E, nu, np.inf)
     mu = check_number("mu", mu, low=0.0)
     sp = check_number("rail_spacing", rail_spacing, low=0.0, low_open=True)
     rc = check_number("curve_radius", curve_radius, allow_inf=True)
@@ -519,7 +197,7 @@ class WheelRailContact:
 
     def __init__(self, wheel_radius, rail_radius, E, nu, mu, G=None,
                  wheel_transverse_radius=np.inf, method="strip", n_grid=(40, 40)):
-        r0, rr, e, n, rw = _check_geometry(wheel_radius, rail_radius, E, nu, wheel_transverse_radius)
+        r0, rr, e, n, rw = check_geometry(wheel_radius, rail_radius, E, nu, wheel_transverse_radius)
         for name, v in (("wheel_radius", r0), ("rail_radius", rr), ("E", e), ("nu", n),
                         ("wheel_transverse_radius", rw)):
             if np.ndim(v) != 0:
@@ -529,7 +207,7 @@ class WheelRailContact:
         if method not in CLOSED_LAWS + ("fastsim",):
             raise ParameterError("method", method, METHODS_TEXT)
         self.method, self.n_grid, self.nu = method, n_grid, n
-        a1, b1, d1, _, _ = _hertz_unit(as_float_array(r0), as_float_array(rr), as_float_array(e), as_float_array(n), as_float_array(rw))
+        a1, b1, d1, _, _ = hertz_unit(as_float_array(r0), as_float_array(rr), as_float_array(e), as_float_array(n), as_float_array(rw))
         self.a_coefficient, self.b_coefficient, self.approach_coefficient = float(a1), float(b1), float(d1)
         self.a_over_b = self.a_coefficient / self.b_coefficient
         self.C11, self.C22, self.C23, self.C33 = kalker_coefficients(self.a_over_b, n)
@@ -537,15 +215,15 @@ class WheelRailContact:
         self.kx = self.G * c1 * self.C11         # Fx = -kx Q^(2/3) xi
         self.ky = self.G * c1 * self.C22
         self.ks = self.G * c1 ** 1.5 * self.C23  # times Q
-        self._km = self.G * c1 ** 2 * self.C33    # times Q^(4/3)
+        self.km = self.G * c1 ** 2 * self.C33    # times Q^(4/3)
         # strip law: the linear forces over mu Q are -(k/mu) (xi, eta)/Q^(1/3) and -(ks/mu) phi
         mu_ = max(self.mu, 1e-300)
         lx, ly, ls = -self.kx / mu_, -self.ky / mu_, -self.ks / mu_
         self._strip_m = strip_matrix(1.0 / self.a_over_b) * np.array([lx, ly, ls])
         self._strip_r = strip_rows(self._strip_m)
-        self._strip_f = (lx, ly, ls, self.mu, self.ks, self._km)
+        self._strip_f = (lx, ly, ls, self.mu, self.ks, self.km)
         self.kernel = False                      # looked up on first use (bogietrack.contact)
-        self._k = tuple(np.array(v) for v in (lx, ly, ls, self.mu, self.ks, self._km, 1.0,
+        self._k = tuple(np.array(v) for v in (lx, ly, ls, self.mu, self.ks, self.km, 1.0,
                                                1e-100, 1e-300))
 
     def normal(self, approach):
@@ -660,5 +338,5 @@ class WheelRailContact:
         q23 = q13 * q13
         fx = -self.kx * q23 * xi
         fy = -self.ky * q23 * eta - self.ks * q * phi
-        mz = self.ks * q * eta - self._km * q23 * q23 * phi
+        mz = self.ks * q * eta - self.km * q23 * q23 * phi
         return fx, fy, mz

@@ -261,8 +261,7 @@ def paper_report(out, level="quick", progress=None):
                                         f"resolution {1.0 / max(t_end - t_from, 1e-9):.0f} Hz"))
         figs[n]["rows"].append(_row("integration reached t_end", True, bool(res.success)))
         figs[n]["notes"].append(f"simulated {t_end:g} s, evaluated from {t_from:g} s; modal basis "
-                                f"{cfg['basis_f_max']:g} Hz. The lateral subsystem is not in the model yet "
-                                "(docs/simulation.md).")
+                                f"{cfg['basis_f_max']:g} Hz; model and its limits: docs/simulation.md.")
         draw(n, res, wheels=(0, 1, 2, 3) if n in (11, 12) else (1, 3), t_from=t_from)
         keep(n, res, f"fig{n:02d}_simulation")
         tick(f"fig{n}")

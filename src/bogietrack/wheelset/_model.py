@@ -33,7 +33,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..numerics import Assembly, DiscreteAttachment, find_roots
-from ._members import bending_member_clamped_count, bending_member_pole_factor, bending_member_stiffness, bending_shape_matrix, torsion_member_clamped_count, torsion_member_stiffness, torsion_shape_matrix
+from ._members import (bending_member_clamped_count, bending_member_pole_factor, bending_members_stiffness, bending_shape_matrix, torsion_member_clamped_count,
+                       torsion_member_stiffness, torsion_shape_matrix)
 from .._validation import ParameterError, check_number
 from ..numerics import compute_modes
 from ..params import Wheelset
@@ -298,15 +299,30 @@ class WheelsetModel:
         supports.  Real symmetric for ``Omega = 0``, complex Hermitian otherwise.
         """
         D = self.bending_K_discrete - omega * omega * self.bending_M_discrete
-        for m in self.members:
-            Ke = bending_member_stiffness(m.EI, m.rhoA, m.L, omega)
-            for off in (0, 2):
-                idx = np.array([4 * m.n0 + off, 4 * m.n0 + off + 1,
-                                4 * m.n0 + 4 + off, 4 * m.n0 + 5 + off])
-                D[np.ix_(idx, idx)] += Ke
+        flat, EI, rhoA, L = self._bending_scatter()
+        Ke = bending_members_stiffness(EI, rhoA, L, omega)      # (members, 4, 4)
+        n = self.n_bending
+        # both planes of every member summed into D in one pass (shared nodes add up)
+        D += np.bincount(flat, np.concatenate([Ke.ravel(), Ke.ravel()]),
+                         minlength=n * n).reshape(n, n)
         if Omega != 0.0:
             D = D + 1j * omega * Omega * self.bending_G
         return D
+
+    def _bending_scatter(self):
+        """Flat indices of the member stiffness entries in ``D`` (both planes) and member data."""
+        if getattr(self, "_scatter", None) is None:
+            n = self.n_bending
+            flat = []
+            for off in (0, 2):
+                for m in self.members:
+                    idx = np.array([4 * m.n0 + off, 4 * m.n0 + off + 1,
+                                    4 * m.n0 + 4 + off, 4 * m.n0 + 5 + off])
+                    flat.append((idx[:, None] * n + idx[None, :]).ravel())
+            self._scatter = (np.concatenate(flat), np.array([m.EI for m in self.members]),
+                             np.array([m.rhoA for m in self.members]),
+                             np.array([m.L for m in self.members]))
+        return self._scatter
 
     def bending_clamped_count(self, omega):
         """``J0``: clamped-clamped member frequencies below omega, both planes."""
@@ -402,15 +418,40 @@ class WheelsetModel:
         ``sv = sqrt(w EI) [U'', W'']`` at 24 Gauss points per member, so that
         ``int rhoA conj(U_a) U_b dy + (W) = sum conj(mv_a) mv_b``.
         """
-        ga, gw = _GAUSS
-        mv, sv = [], []
-        for m in self.members:
-            yq = m.y0 + 0.5 * m.L * (ga + 1.0)
-            wq = 0.5 * m.L * gw
-            U, W = self.bending_shape(x, omega, yq, 2)
-            mv += [np.sqrt(wq * m.rhoA) * U[0], np.sqrt(wq * m.rhoA) * W[0]]
-            sv += [np.sqrt(wq * m.EI) * U[2], np.sqrt(wq * m.EI) * W[2]]
-        return np.concatenate(mv), np.concatenate(sv)
+        Nm, Ns, iu, iw = self._bending_quadrature_operators(omega)
+        x = np.asarray(x)
+        xu, xw = x[iu], x[iw]                     # (members, 4) end values per plane
+        mv = np.stack([np.einsum("mqk,mk->mq", Nm, xu), np.einsum("mqk,mk->mq", Nm, xw)], 1)
+        sv = np.stack([np.einsum("mqk,mk->mq", Ns, xu), np.einsum("mqk,mk->mq", Ns, xw)], 1)
+        return mv.ravel(), sv.ravel()
+
+    def _bending_quadrature_operators(self, omega):
+        """Weighted shape functions at the Gauss points for :meth:`bending_quadrature`.
+
+        ``Nm[e] = sqrt(w rhoA) N(y_q)``, ``Ns[e] = sqrt(w EI) N''(y_q)`` per member
+        ``e`` and the indices of its end values in the bending vector (u and w
+        planes).  They depend on ``omega`` only and are kept for the last few
+        frequencies: the products of the modes of one root reuse them.
+        """
+        cache = self.__dict__.setdefault("_quad_ops", {})
+        ops = cache.get(omega)
+        if ops is None:
+            ga, gw = _GAUSS
+            Nm, Ns, iu, iw = [], [], [], []
+            for m in self.members:
+                yq = m.y0 + 0.5 * m.L * (ga + 1.0)
+                wq = 0.5 * m.L * gw
+                N = bending_shape_matrix(m.EI, m.rhoA, m.L, omega, yq - m.y0, 2)
+                Nm.append(np.sqrt(wq * m.rhoA)[:, None] * N[0])
+                Ns.append(np.sqrt(wq * m.EI)[:, None] * N[2])
+                b = 4 * m.n0
+                iu.append([b, b + 1, b + 4, b + 5])
+                iw.append([b + 2, b + 3, b + 6, b + 7])
+            ops = (np.array(Nm), np.array(Ns), np.array(iu), np.array(iw))
+            if len(cache) >= 256:
+                cache.pop(next(iter(cache)))
+            cache[omega] = ops
+        return ops
 
     def torsion_quadrature(self, x, omega):
         """As :meth:`bending_quadrature` for torsion: ``sqrt(w rhoJ) Theta``, ``sqrt(w GJ) Theta'``."""
@@ -470,6 +511,10 @@ class _BendingComponent:
 
     def dynamic_stiffness(self, omega):
         return self.model.bending_dynamic_stiffness(omega, self.Omega)
+
+    def real_dynamic_stiffness(self, omega):
+        """``D`` without the gyroscopic part ``j omega Omega G`` (see :meth:`gyroscopic`)."""
+        return self.model.bending_dynamic_stiffness(omega, 0.0)
 
     def clamped_count(self, omega):
         return self.model.bending_clamped_count(omega)
