@@ -33,6 +33,7 @@ def modal(system):
 
 def _run(system, modal, rough, w, t_end=0.04):
     """Simulate from the linear steady state of the roughness; return (sim, res, Q phasors)."""
+    # the FRF (3.14) is that of the vertical-longitudinal-torsional model: no lateral subsystem
     sim = system.simulation(basis_f_max=400.0, roughness=rough, creep="linear", parametric=False,
                             unbalance=False, lateral=False)     # the vertical FRF's system
     # phasors of the four roughness inputs: h_i(t) = Re(H_i e^{j w t}), from two samples
