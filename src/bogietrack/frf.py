@@ -13,8 +13,10 @@ and from the last the contact force per unit roughness amplitude,
 ``|Q/r| = k_C |1 - k_C alpha_rel|`` (a roughness ``r`` acts as the force pair
 ``k_C r``; docs/model.md).  The modal sum is completed by the static residual of
 the modes above the basis (mode-acceleration correction) unless
-``residual=False``.  ``formula="paper"`` also returns (3.17) as printed,
-``h_j = sum_i V_ij |R_i|`` (modal amplitudes without their phases).
+``residual=False``.  ``formula="paper"`` also returns (3.17) with the modal values taken by
+magnitude, ``h_j = sum_i |V_ij| |R_i|`` (modal amplitudes without their
+phases; non-negative, an upper bound of the complex receptance of the
+same modal series).
 """
 
 from __future__ import annotations
@@ -50,7 +52,8 @@ class FRFResult:
     contact_force_per_roughness : numpy.ndarray
         ``|Q/r|`` (N/m).
     paper_sum : numpy.ndarray or None
-        (3.17) as printed for the relative displacement, when requested.
+        (3.17) for the relative displacement, ``sum_i |V_i| |R_i|`` (>= 0),
+        when requested.
     peaks_hz : dict
         Resonance peaks of ``|alpha|`` per output, ascending (prominence >= 5 %
         of the maximum).
@@ -148,7 +151,8 @@ def frf(model, freqs=None, wheel="ws1/wheel1", residual=True, formula="complex")
     residual : bool
         Add the static residual of the truncated bending modes (recommended).
     formula : str
-        ``"complex"``; ``"paper"`` also evaluates (3.17) as printed.
+        ``"complex"``; ``"paper"`` also evaluates (3.17),
+        ``sum_i |V_ij| |R_i|``.
 
     Returns
     -------
@@ -175,7 +179,7 @@ def frf(model, freqs=None, wheel="ws1/wheel1", residual=True, formula="complex")
     paper = None
     if formula == "paper":
         e_in = model._combo(pair, "force")
-        e_out = model._combo(pair, "response")
+        e_out = np.abs(model._combo(pair, "response"))
         paper = np.empty(f.size)
         for k, fk in enumerate(f):
             R = np.linalg.solve(model.dynamic_matrix(2 * math.pi * fk), e_in)
