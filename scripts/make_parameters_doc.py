@@ -14,7 +14,8 @@ def render() -> str:
            "`src/bogietrack/presets/`; do not edit by hand. Tags: [PAPER] fixed by the paper,",
            "[SRC] read in a public source, [DER] derived from sourced values, [EST] engineering",
            "estimate, [ID] identified by a shipped script (`bogietrack identify-track` for the",
-           "tracks, `bogietrack identify-bogie` for the bogie). `shared` = the project's",
+           "`*_reference` tracks, `python scripts/identify_paper.py` for the vertical cushions of",
+           "`soft`, `hard`, `very_hard`, `bogietrack identify-bogie` for the bogie). `shared` = the project's",
            "`shared/parameters.md` collection of starting values.", ""]
     names = presets.names()
     for kind in ("bogie", "track"):

@@ -1,5 +1,9 @@
-"""Issue 2 'Must show' on the shipped track presets: the identified cushions against the
-reference model (into which no cushion parameter is fitted)."""
+"""Issue 2 'Must show' on the reference-model track presets (``<name>_reference``): the
+identified cushions against the reference model (into which no cushion parameter is fitted).
+
+Since issue 10 the presets ``soft``, ``hard``, ``very_hard`` are the set identified to the
+paper's forced response (tests/test_identify_paper.py); the reference-model identification
+of issue 2 ships as ``soft_reference``, ``hard_reference``, ``very_hard_reference``."""
 
 import numpy as np
 import pytest
@@ -12,11 +16,11 @@ TRACKS = {"soft": 0.82e8, "hard": 2.03e8, "very_hard": 3.0e8}
 
 @pytest.fixture(scope="module", params=list(TRACKS))
 def result(request):
-    return track_result(presets.track(request.param))
+    return track_result(presets.track(request.param + "_reference"))
 
 
 def test_static_vertical_stiffness_within_1_percent(result):
-    k = TRACKS[result.name]
+    k = TRACKS[result.name.removesuffix("_reference")]
     assert result.static_stiffness_vertical_n_per_m == pytest.approx(k, rel=0.01)
     # and the reference itself was tuned to the same value (mean of s and b)
     ref = result.extra["reference_static_stiffness_n_per_m"]["vertical"]
@@ -44,13 +48,13 @@ def test_pinned_pinned_marked_between_weak_over(result, direction):
 
 
 def test_reference_pinned_pinned_of_uic60():
-    trk = presets.track("hard")
+    trk = presets.track("hard_reference")
     f = reference.resonances(trk.rail, trk.support, trk.sleeper_spacing, direction="vertical")
     assert 900.0 < f["between_sleepers"][2] < 1200.0
 
 
 def test_static_stiffness_ordering():
-    ks = [track_result(presets.track(n), with_reference=False).static_stiffness_vertical_n_per_m
+    ks = [track_result(presets.track(n + "_reference"), with_reference=False).static_stiffness_vertical_n_per_m
           for n in TRACKS]
     assert ks == sorted(ks)
 
@@ -62,7 +66,7 @@ def test_identification_reproduces_preset():
     import dataclasses
 
     trk, _, _ = identify.identify_track("hard")
-    shipped = presets.track("hard")
+    shipped = presets.track("hard_reference")
 
     def flat(o, path=""):
         for f in dataclasses.fields(o):

@@ -14,7 +14,8 @@ TAG = re.compile(r"^\[(PAPER|SRC|DER|EST|ID)\] \S")
 def test_builtin_names():
     n = presets.names()
     assert n["bogie"] == ["25ANa"]
-    assert sorted(n["track"]) == ["hard", "soft", "very_hard"]
+    assert sorted(n["track"]) == ["hard", "hard_reference", "soft", "soft_reference", "very_hard",
+                                  "very_hard_reference"]
 
 
 @pytest.mark.parametrize("kind,name", [("bogie", "25ANa"), ("track", "soft"), ("track", "hard"),

@@ -28,7 +28,8 @@ from the rail section and the pad (see :data:`TRACK_DATA`).  The couplings
 wheelbase distance 2b.
 
 Everything here is deterministic; ``bogietrack identify-track`` runs it and
-rewrites the track presets.
+rewrites the track presets ``<name>_reference`` (the presets ``<name>`` carry the
+set identified to the paper's forced response, :mod:`bogietrack.identify_paper`).
 """
 
 from __future__ import annotations

@@ -1,0 +1,232 @@
+"""Identify the track presets soft / hard / very_hard against the paper's forced response (issue 10).
+
+Run:  python scripts/identify_paper.py            (search, then write the presets and the report)
+      python scripts/identify_paper.py --no-write (search only, print the parameters)
+
+The search is deterministic (fixed seeds) and takes about an hour of one core:
+stage 1 is a block-coordinate differential evolution of the mean vertical cushions
+against the Fig. 8 statements (:func:`bogietrack.identify_paper.identify_fig8`), stage 2
+adds the over/between contrast and the Q amplitudes of Sec. 4.3 and, on the hard track,
+the Sec. 4.1 mode counts (:func:`bogietrack.identify_paper.identify`).  The starting
+tracks are the reference-model presets ``<name>_reference`` (their lateral cushions,
+couplings other than ``k_cy``, rail and support data are kept).  The report
+(docs/identification-paper.json) holds the measured Fig. 8 statements, the modes
+checks, the linear Q estimates and, unless ``--no-sim``, the 0.6 s simulations.
+``tests/test_identify_paper.py::test_identification_reproduces_presets`` (slow) reruns
+:func:`run` and compares with the shipped presets.
+"""
+
+import argparse
+import json
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+import bogietrack as bt
+from bogietrack import identify_paper as ip
+from bogietrack import presets
+
+ROOT = Path(__file__).resolve().parents[1]
+NAMES = ("soft", "hard", "very_hard")
+
+
+def mean_parameters(track, contrast=0.05):
+    """Search parameters of the mean vertical cushion of a track (start values)."""
+    o, b = track.cushion.vertical_over_sleeper, track.cushion.vertical_between_sleepers
+    m = {k: 0.5 * (getattr(o, k) + getattr(b, k)) for k in ("m1", "m2", "m3", "k1", "k2", "k3", "d1", "d2", "d3")}
+    p = {k: m[k] for k in ("m1", "m2", "m3", "k2", "d1", "d2", "d3")}
+    p["f_pp"] = math.sqrt(m["k3"] / m["m3"]) / (2 * math.pi)
+    p["k_cy"] = track.coupling.k_cy
+    p["contrast"] = contrast
+    return p
+
+
+def run(log=None):
+    """The deterministic search; returns ``{name: parameters}`` and the stage history."""
+    bogie = presets.bogie("25ANa")
+    base = {n: presets.track(n + "_reference") for n in NAMES}
+    # stage 1: Fig. 8 only, from the reference tracks
+    p1, h1 = ip.identify_fig8(bogie, base, sweeps=1, maxiter=8, popsize=5, seed=1, log=log)
+    for n in NAMES:
+        p1[n]["contrast"] = 0.05
+    # stage 2a: hard (restarted from the reference mean cushion: stage 1 breaks Sec. 4.1 on it), soft
+    s2 = {n: dict(p1[n]) for n in NAMES}
+    s2["hard"] = mean_parameters(base["hard"])
+    pa, ha = ip.identify(bogie, base, s2, names=("hard", "soft"), maxiter=12, popsize=7, seed=21, log=log)
+    # stage 2b: very hard, held curves from stage 1
+    pb, hb = ip.identify(bogie, base, {n: dict(p1[n]) for n in NAMES}, names=("very_hard",),
+                         maxiter=18, popsize=7, seed=21, log=log)
+    params = {"soft": pa["soft"], "hard": pa["hard"], "very_hard": pb["very_hard"]}
+    return params, {"stage1": h1, "stage2a": ha, "stage2b": hb}
+
+
+def build_tracks(params):
+    """Tracks of the identified parameters on the reference presets' other data."""
+    import dataclasses
+
+    out = {}
+    for n in NAMES:
+        p = params[n]
+        t = ip.track_from_vector(presets.track(n + "_reference"), p, contrast=p["contrast"])
+        out[n] = dataclasses.replace(t, name=n)
+    return out
+
+
+def write_presets(params, out_dir=None):
+    """Rewrite presets/track-<name>.toml with the identified vertical cushions and k_cy."""
+    out_dir = Path(out_dir) if out_dir else Path(presets.__file__).parent
+    tracks = build_tracks(params)
+    for n, t in tracks.items():
+        src = {k: v[2] for k, v in presets.sources("track", n + "_reference").items()}
+        p, tag = params[n], ip.IDENTIFIED_TAG
+        c = f"contrast c = {p['contrast']:.4f} in {ip.CONTRAST_RANGE}"
+        for pos, sign in (("over_sleeper", "+"), ("between_sleepers", "-")):
+            key = f"track.cushion.vertical_{pos}"
+            for f in ("m1", "m2", "m3", "d1", "d2", "d3"):
+                src[f"{key}.{f}"] = f"{tag}; range {ip.RANGES[f][n]} (docs/model.md)"
+            src[f"{key}.k2"] = f"{tag}; mean in {ip.RANGES['k2'][n]}, x (1 {sign} c), {c}"
+            src[f"{key}.k3"] = (f"{tag}; m3 (2 pi f_pp)^2, f_pp = {p['f_pp']:.1f} Hz in "
+                                f"{ip.RANGES['f_pp'][n]} Hz, x (1 {sign} c), {c}")
+            src[f"{key}.k1"] = (f"{tag}; from the static stiffness {t.nominal_static_stiffness:.3g} N/m "
+                                f"of the mean cushion, x (1 {sign} c), {c}")
+        src["track.coupling.k_cy"] = f"{tag}; range {ip.RANGES['k_cy'][n]} (docs/model.md)"
+        old = presets.text("track", n + "_reference").splitlines()
+        desc = next(line for line in old if line.startswith("description"))
+        header = (f"bogietrack track preset: {n}\n{desc.split('=', 1)[1].strip().strip(chr(34))}\n"
+                  "Vertical cushions and k_cy identified to the paper's forced response by\n"
+                  "`python scripts/identify_paper.py`; the other numbers are those of the\n"
+                  f"reference-model preset {n}_reference.\n"
+                  "Source tags: [PAPER] fixed by the paper, [SRC] public source, [DER] derived, "
+                  "[EST] estimate, [ID] identified.")
+        text = presets.dumps(t, src, header=header)
+        text = text.replace('kind = "track"\n', f'kind = "track"\n{desc}\n', 1)
+        (out_dir / f"track-{n}.toml").write_text(text)
+    return tracks
+
+
+def report(params, tracks, with_sim=True):
+    """Measured statements of the identified set."""
+    bogie = presets.bogie("25ANa")
+    freqs = ip.FIG8_FREQS
+    curves = ip.fig8_curves(bogie, tracks, freqs)
+    modal = {n: np.abs(bt.System(bogie, t, v0=ip.FIG8_V0).frf(freqs).receptance["wheel"])
+             for n, t in tracks.items()}
+    out = {"params": params, "fig8_direct": ip.fig8_checks(freqs, curves),
+           "fig8_modal": ip.fig8_checks(freqs, modal),
+           "fig8_modal_at_sec43_speeds": ip.fig8_checks(freqs, {
+               n: np.abs(bt.System(bogie, t, v0=ip.SIM_CASES[n]["v0"]).frf(freqs).receptance["wheel"])
+               for n, t in tracks.items()}),
+           "fig8_penalty_terms": ip.fig8_penalty(freqs, curves, breakdown=True),
+           "modes_hard": ip.modes_checks(bogie, tracks["hard"]), "q_linear": {}}
+    for n in NAMES:
+        tot, s, u = ip.q_estimate(bogie, tracks[n], ip.SIM_CASES[n]["v0"])
+        d = ip.DirectFRF(bogie, tracks[n], ip.SIM_CASES[n]["v0"])
+        out["q_linear"][n] = {"total": tot.tolist(), "sleeper": s.tolist(), "unbalance": u.tolist(),
+                              "torque_unbalance_line": d.unbalance_torque().tolist()}
+    if with_sim:
+        out["simulation"] = ip.simulation_checks(bogie, tracks)
+    return out
+
+
+def _jsonable(o):
+    if isinstance(o, dict):
+        return {k: _jsonable(v) for k, v in o.items()}
+    if isinstance(o, (list, tuple)):
+        return [_jsonable(v) for v in o]
+    if isinstance(o, (np.floating, np.integer)):
+        return o.item()
+    if isinstance(o, np.bool_):
+        return bool(o)
+    return o
+
+
+def _yn(ok):
+    return "yes" if ok else "**no**"
+
+
+def tables(rep):
+    """Markdown tables paper-against-model from a report (docs/frf.md, docs/simulation.md)."""
+    c = rep["fig8_modal"] if "fig8_modal" in rep else rep["fig8_direct"]
+    f8 = ["| statement | paper | bogietrack | met |", "|---|---|---|---|"]
+    sp = ", ".join(f"{x:.1f}" for x in c["soft"]["peaks_hz"])
+    f8.append(f"| soft peaks | 48 ± 3 and 97 ± 5 Hz | {sp} Hz (largest {c['soft']['main_hz']:.1f}) "
+              f"| {_yn(c['ok_soft_peaks'])} |")
+    hp = ", ".join(f"{x:.1f}" for x in c["hard"]["peaks_hz"])
+    f8.append(f"| hard largest peak | 126 ± 5 Hz | {c['hard']['main_hz']:.1f} Hz | {_yn(c['ok_hard_main'])} |")
+    f8.append(f"| hard local peak | 82.5 ± 3.5 Hz | peaks {hp} Hz | {_yn(c['ok_hard_local'])} |")
+    f8.append(f"| very hard largest peak | 112 ± 5 Hz | {c['very_hard']['main_hz']:.1f} Hz "
+              f"| {_yn(c['ok_very_hard_main'])} |")
+    h = c["heights_hard_vh_soft"]
+    f8.append(f"| heights | hard > very hard > soft | {h[0]:.2e} / {h[1]:.2e} / {h[2]:.2e} m/N "
+              f"| {_yn(c['ok_heights'])} |")
+    f8.append(f"| 20–100 Hz (except 78–87 Hz) | soft above both | on {100 * c['soft_above_fraction']:.0f} % "
+              f"of the band | {_yn(c['ok_soft_above'])} |")
+    f8.append(f"| 0–20 and 100–155 Hz | hard and very hard above soft | on "
+              f"{100 * c['hard_above_fraction']:.0f} % of the bands | {_yn(c['ok_hard_above'])} |")
+    f8.append(f"| above 155 Hz | the three alike (here: third-octave means within × 1.5) | largest band "
+              f"ratio {c['band_ratio_max_above_155']:.2f} | {_yn(c['ok_similar_above'])} |")
+    f8.append(f"| above 250 Hz | no resonance peak (here: none above half the largest) | largest "
+              f"{c['max_rel_height_above_250']:.2f} of the maximum | {_yn(c['ok_no_peak_above_250'])} |")
+    out = ["\n".join(f8)]
+    if "simulation" in rep:
+        sim, ql = rep["simulation"], rep["q_linear"]
+        t = ["| case | quantity | paper | bogietrack (simulation) | linear estimate | met |",
+             "|---|---|---|---|---|---|"]
+        paper = {"soft": ("0.14 ± 0.04, ws1 ≥ ws2", "200 ± 30 %"), "hard": ("0.38 ± 0.08 / 0.18 ± 0.05", "400 ± 30 %"),
+                 "very_hard": ("0.25 ± 0.06 / 0.20 ± 0.05", "300 ± 30 %")}
+        for n in ("soft", "hard", "very_hard"):
+            s = sim[n]
+            q1, q2 = s["Q_ratio"]
+            b1, b2 = _QB[n]
+            okq = b1[0] <= q1 <= b1[1] and (q1 >= q2 if b2 is None else b2[0] <= q2 <= b2[1])
+            t.append(f"| {n}, {s['v0_m_per_s']} m/s (sleeper {s['sleeper_hz']:.1f} Hz, unbalance "
+                     f"{s['unbalance_hz']:.2f} Hz) | Q amplitude / static, ws1 / ws2 | {paper[n][0]} | "
+                     f"{q1:.3f} / {q2:.3f} | {ql[n]['total'][0]:.3f} / {ql[n]['total'][1]:.3f} | {_yn(okq)} |")
+            fl = s["Q_dominant_hz"]
+            okl = all(abs(x - s["sleeper_hz"]) < 2.0 for x in fl)
+            t.append(f"| | strongest line of Q | v₀/l_s | {fl[0]:.1f} / {fl[1]:.1f} Hz | sleeper line "
+                     f"{ql[n]['sleeper'][0]:.3f}, unbalance line {ql[n]['unbalance'][0]:.3f} | {_yn(okl)} |")
+            tq, tl = s["torque_n_m"], s["torque_dominant_hz"]
+            T = {"soft": 200.0, "hard": 400.0, "very_hard": 300.0}[n]
+            okt = all(0.7 * T <= x <= 1.3 * T for x in tq) and all(abs(x - s["unbalance_hz"]) < 1.0 for x in tl)
+            t.append(f"| | torque amplitude (line) | {paper[n][1]} N·m at Ω/2π | {tq[0]:.0f} / {tq[1]:.0f} N·m "
+                     f"({tl[0]:.1f} Hz) | unbalance line {ql[n]['torque_unbalance_line'][1]:.0f} N·m | {_yn(okt)} |")
+        out.append("\n".join(t))
+    return out
+
+
+_QB = {"soft": ((0.10, 0.18), None), "hard": ((0.30, 0.46), (0.13, 0.23)),
+       "very_hard": ((0.19, 0.31), (0.15, 0.25))}
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--no-write", action="store_true", help="do not rewrite the presets")
+    ap.add_argument("--no-sim", action="store_true", help="skip the simulations in the report")
+    ap.add_argument("--params", help="JSON with {'params': ...}: skip the search, write these")
+    ap.add_argument("--report", default=str(ROOT / "docs" / "identification-paper.json"))
+    ap.add_argument("--tables", action="store_true", help="print the markdown tables of the report")
+    a = ap.parse_args(argv)
+    if a.tables:
+        for t in tables(json.loads(Path(a.report).read_text())):
+            print(t + "\n")
+        return 0
+    if a.params:
+        params, hist = json.loads(Path(a.params).read_text())["params"], None
+    else:
+        params, hist = run(log=lambda m: print(m, flush=True))
+    if a.no_write:
+        print(json.dumps(params, indent=1))
+        return 0
+    tracks = write_presets(params)
+    rep = report(params, tracks, with_sim=not a.no_sim)
+    rep["history"] = hist
+    Path(a.report).write_text(json.dumps(_jsonable(rep), indent=1) + "\n")
+    print(f"wrote presets and {a.report}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,809 @@
+"""Identification of the unpublished track parameters against the paper's forced response.
+
+The paper publishes neither its track cushion parameters nor the ordinate of
+Fig. 8; it does publish statements about the FRF of Fig. 8 (peak frequencies,
+their ordering, which track is above which in which band) and the amplitudes of
+the simulations of Figs. 9, 10 and the very hard case.  This module identifies
+the vertical cushions (masses, stiffness and damping over and between the
+sleepers, the vertical coupling ``k_cy``) jointly against
+
+* the static track stiffness of Sec. 2 (by construction: ``k1`` follows from
+  the other stiffnesses and the paper's static stiffness, 1 % is kept exactly),
+* the three resonances per position with the pinned-pinned one at
+  900-1200 Hz (by construction: ``k3`` follows from ``m3`` and the
+  pinned-pinned frequency, which is a search parameter in that range),
+* the Fig. 8 statements (:data:`FIG8_TARGETS`, :func:`fig8_checks`),
+
+with every parameter inside a documented physical range (:data:`RANGES`,
+sources in docs/model.md, "Track identified to the paper").  The cheap
+objective is the FRF of the bogie on the mean track computed directly from the
+exact dynamic stiffness of the bending assembly and the torsion assembly
+(:class:`DirectFRF`, 0.3-0.5 s per track instead of 4-6 s for the modal
+model); the result is confirmed with :class:`bogietrack.modal.ModalModel` and
+with time simulations (:func:`simulation_checks`).
+
+Command: ``python scripts/identify_paper.py`` (writes the presets and
+docs/identification-paper.json); the slow test
+``tests/test_identify_paper.py::test_identification_reproduces_presets`` reruns
+the deterministic search and compares with the shipped presets.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import scipy.signal
+
+from .bogie import BogieModel
+from .eigen import Assembly
+from .modal import RAIL_UNDER, creep_damping_coefficient, discrete_damping
+from .params import Bogie, Track
+from .track import TrackModel
+
+__all__ = ["DirectFRF", "RANGES", "FIG8_TARGETS", "FIG8_V0", "vertical_cushions",
+           "track_from_vector", "fig8_curves", "fig8_checks", "fig8_penalty", "identify_fig8",
+           "IDENTIFIED_TAG"]
+
+IDENTIFIED_TAG = ("[ID] python scripts/identify_paper.py (src/bogietrack/identify_paper.py), "
+                  "fitted to the paper's Fig. 8 statements and Figs. 9-10 amplitudes")
+
+#: Speed of the Fig. 8 FRF (m/s): the paper's reference speed of Sec. 4.1
+#: (Omega = 120.8 rad/s, 200 km/h); the FRF is computed before the speeds of
+#: Sec. 4.3 are chosen from its peaks, so one speed serves all three tracks.
+FIG8_V0 = 55.6
+
+#: Frequency grid of the cheap FRF objective (Hz): 2 Hz steps to 300 Hz (peak
+#: positions refined by a parabola through the three samples), then 30
+#: logarithmic points to 1300 Hz for the statements above 155 / 250 Hz.
+FIG8_FREQS = np.concatenate([np.arange(2.0, 300.0, 2.0), np.geomspace(300.0, 1300.0, 30)])
+
+#: Output of Fig. 8: the wheel receptance (index 0 of :meth:`DirectFRF.receptance`).
+#: The relative (contact) receptance is ruled out by the paper's "all peaks in
+#: 0-250 Hz": it carries the rail-on-pad and pinned-pinned resonances of the
+#: track at 0.3-1.2 kHz (docs/model.md).
+FIG8_OUTPUT = 0
+
+#: The paper's statements on Fig. 8 (Sec. 4.2) as numbers (Hz).
+FIG8_TARGETS = {
+    "soft_peaks": ((45.0, 51.0), (92.0, 102.0)),
+    "hard_main": (121.0, 131.0),
+    "hard_local": (79.0, 86.0),
+    "very_hard_main": (107.0, 117.0),
+    "soft_above_band": (20.0, 100.0),
+    "soft_above_exception": (78.0, 87.0),
+    "hard_above_bands": ((2.0, 20.0), (100.0, 155.0)),
+    "similar_above": 155.0,
+    "similar_factor": 1.5,
+    "no_peak_above": 250.0,
+}
+
+#: Documented physical ranges of the mean vertical cushion (per cushion, i.e. one
+#: wheelset's track: ``m1, k1, d1`` both rails together, ``m2, m3, k2, d2, d3``
+#: per rail).  ``N_eff = 3`` rail seats share a wheel load (pi/(beta l_s) =
+#: 2.9-4.5 with the Winkler beta of parameters.md).  Values: (low, high) per
+#: track; reasons in docs/model.md.
+RANGES = {
+    # sleeper + participating ballast, both rails: 2 x (half sleeper) ... 2 x N_eff x (half sleeper + 550 kg)
+    "m1": {"soft": (90.0, 3600.0), "hard": (290.0, 4200.0), "very_hard": (300.0, 4200.0)},
+    # rail at the support and at the contact, per rail: rail mass of 0.1 ... N_eff x l_s of 60E1 (+ fastening)
+    "m2": {t: (6.0, 150.0) for t in ("soft", "hard", "very_hard")},
+    "m3": {t: (6.0, 110.0) for t in ("soft", "hard", "very_hard")},
+    # pad per rail, N_eff seats in parallel of the pad range of parameters.md
+    "k2": {"soft": (5e7, 4.5e8), "hard": (3e8, 3e9), "very_hard": (3e8, 3e9)},
+    # pinned-pinned frequency (Hz) of the cushion: Sec. 2 / Knothe & Grassie 800-1100 Hz, issue: 900-1200 Hz
+    "f_pp": {t: (900.0, 1200.0) for t in ("soft", "hard", "very_hard")},
+    # ballast damping both rails: 2 x (30 kN s/m) ... 2 x N_eff x 60 kN s/m + rail wave radiation 2 x 1.1e5
+    "d1": {t: (6e4, 5.8e5) for t in ("soft", "hard", "very_hard")},
+    # pad damping per rail: 15 kN s/m ... N_eff x 75 kN s/m
+    "d2": {t: (1.5e4, 2.25e5) for t in ("soft", "hard", "very_hard")},
+    # rail between support and contact per rail: loss factor 0.01 at pinned-pinned ... radiation 1.1e5
+    "d3": {t: (1.5e3, 1.1e5) for t in ("soft", "hard", "very_hard")},
+    # vertical coupling of the two cushions (two rails over 2b = 2.5 m): 2 x 3EI/(2b)^3 ... 2 x 48EI/(2b)^3
+    "k_cy": {t: (2.4e6, 3.9e7) for t in ("soft", "hard", "very_hard")},
+}
+PARAMS = ("m1", "m2", "m3", "k2", "f_pp", "d1", "d2", "d3", "k_cy")
+
+
+class DirectFRF:
+    """FRF of the bogie on the mean track from the exact dynamic stiffness (no modes).
+
+    The bending assembly of (3.4), (3.5) (exact member dynamic stiffness, spin
+    ``Omega = v0/r0``) and the torsion assemblies of both wheelsets, joined by the
+    linearised longitudinal creep ``F_11 (w' + r_0 theta')`` at each wheel, with
+    the discrete dampers and the mean track damping.  The Voigt damping of the
+    axle is left out (0.5 % at 100 Hz); against the modal FRF with the 2000 Hz
+    basis the relative receptance differs by < 6 % (search objective only; the
+    results are confirmed with :class:`bogietrack.modal.ModalModel`).
+
+    Parameters
+    ----------
+    bogie : Bogie
+    track : Track
+    v0 : float
+        Train speed (m/s).
+    """
+
+    def __init__(self, bogie: Bogie, track: Track, v0: float = FIG8_V0):
+        self.bogie, self.track, self.v0 = bogie, track, v0
+        self.bm = bm = BogieModel(bogie, track)
+        self.asm = asm = bm.bending_assembly(v0 / bogie.wheel.radius)
+        self.tas = Assembly({"ws": bm.wheelset.torsion()})
+        nb, nt = asm.ndof, self.tas.ndof
+        self.nb, self.nt, self.N = nb, nt, nb + 2 * nt
+        tm = TrackModel(track, half_wheelbase=bogie.frame.half_wheelbase, v0=v0)
+        C = np.zeros((self.N, self.N))
+        C[:nb, :nb] = discrete_damping(asm, bm.wheelset, bogie, tm)
+        c11 = creep_damping_coefficient(bogie, track, v0)
+        r0 = bogie.wheel.radius
+        for k, ws in enumerate(("ws1", "ws2")):
+            for lab in ("wheel0", "wheel1"):
+                e = np.zeros(self.N)
+                e[asm.dof_index(f"{ws}/w@{lab}")] = 1.0
+                e[nb + k * nt + self.tas.dof_index(f"ws/theta@{lab}")] = r0
+                C += c11 * np.outer(e, e)
+        self.C = C
+
+    def _solve(self, omega, force):
+        nb, nt = self.nb, self.nt
+        D = 1j * omega * self.C.astype(complex)
+        D[:nb, :nb] += self.asm.dynamic_stiffness(omega)
+        Dt = self.tas.dynamic_stiffness(omega)
+        D[nb:nb + nt, nb:nb + nt] += Dt
+        D[nb + nt:, nb + nt:] += Dt
+        return np.linalg.solve(D, force)
+
+    def _q_of(self, x):
+        """Contact force phasors k_C (u - z_3) of the four wheels (ws1 left, ws1 right, ws2 ...)."""
+        from .bogie import hertz_stiffness
+
+        kc = hertz_stiffness(self.bogie, self.track)
+        out = []
+        for w in ("ws1/wheel0", "ws1/wheel1", "ws2/wheel0", "ws2/wheel1"):
+            ws, lab = w.split("/")
+            out.append(kc * (x[self.asm.dof_index(f"{ws}/u@{lab}")] - x[self.asm.dof_index(RAIL_UNDER[w])]))
+        return np.array(out)
+
+    def sleeper_line(self):
+        """Linear estimate of the contact-force line at ``v0/l_s`` from the sleeper passing.
+
+        First harmonic of (2.2), ``lambda_l - 1/2 = (1/2) cos x_l + ...``, acting as
+        ``-dK_l z_static`` (the static wheel loads on the varying track, as in
+        :class:`bogietrack.simulate.Simulation`), with the phase of cushion ``l``
+        from ``Delta t_l``.  No parametric modulation of the response itself.
+
+        Returns
+        -------
+        ndarray (4,)
+            ``|Q_w| / Q_0`` per wheel.
+        """
+        from .track import DOF_NAMES, sleeper_phase_shift
+
+        tr, bogie = self.track, self.bogie
+        tm = TrackModel(tr, half_wheelbase=bogie.frame.half_wheelbase, v0=self.v0)
+        iv = tm.vertical_indices()
+        ix = np.ix_(iv, iv)
+        A0, A1, A2 = tm.assemble(0.0, 0.0), tm.assemble(1.0, 0.0), tm.assemble(0.0, 1.0)
+        _, _, Km = tm.mean_matrices()
+        names = [DOF_NAMES[i] for i in iv]
+        Q0 = float(bogie.static_wheel_load)
+        f0 = np.zeros(len(iv))
+        for w in RAIL_UNDER.values():
+            f0[names.index(w.split("/")[1])] += Q0
+        zs = np.linalg.solve(Km[ix], f0)
+        omega = 2 * math.pi * self.v0 / tr.sleeper_spacing
+        dts = sleeper_phase_shift(bogie.frame.half_wheelbase, tr.sleeper_spacing, self.v0)
+        F = np.zeros(self.N, complex)
+        for A, dt in ((A1, dts[0]), (A2, dts[1])):
+            fl = -0.5 * ((A[2] - A0[2])[ix] @ zs) * np.exp(-1j * omega * dt)
+            for k, nme in enumerate(names):
+                F[self.asm.dof_index(f"track/{nme}")] += fl[k]
+        return np.abs(self._q_of(self._solve(omega, F))) / Q0
+
+    def unbalance_line(self):
+        """Linear contact-force line at ``Omega`` from the static unbalances, ``|Q_w| / Q_0``.
+
+        Rotating forces ``(-j, 1) m eps Omega^2 e^{j Delta}`` on ``(u, w)`` of every
+        ring, wheelset 2 shifted by ``unbalance_phase_offset`` (as the simulation).
+        """
+        bogie = self.bogie
+        Om = self.v0 / bogie.wheel.radius
+        F = np.zeros(self.N, complex)
+        for l, name in enumerate(("ws1", "ws2")):
+            for k, r in enumerate(bogie.wheelset.rings):
+                if r.eccentricity == 0.0:
+                    continue
+                lab = f"n{self.bm.wheelset.ring_nodes[k]}"
+                ph = r.unbalance_phase + (bogie.unbalance_phase_offset if l else 0.0)
+                a = r.mass * r.eccentricity * Om ** 2 * np.exp(1j * ph)
+                F[self.asm.dof_index(f"{name}/u@{lab}")] += -1j * a
+                F[self.asm.dof_index(f"{name}/w@{lab}")] += a
+        x = self._solve(Om, F)
+        self._unbalance_x = x
+        return np.abs(self._q_of(x)) / float(bogie.static_wheel_load)
+
+    def unbalance_torque(self):
+        """Linear axle-torque line at ``Omega`` between each wheel and its brake disk (N m).
+
+        The torque of the torsion member containing the mid-point between wheel and
+        disk, ``GJ (theta_b - theta_a) / L`` (quasi-static inside the member: the
+        member's own torsion frequencies are above 3 kHz).
+
+        Returns
+        -------
+        ndarray (4,)
+            ws1 left, ws1 right, ws2 left, ws2 right.
+        """
+        if not hasattr(self, "_unbalance_x"):
+            self.unbalance_line()
+        x, ws = self._unbalance_x, self.bm.wheelset
+        rings = self.bogie.wheelset.rings
+        pos = [r.position for r in rings]
+        out = []
+        for k in range(2):
+            o = self.nb + k * self.nt
+            for i, r in enumerate(rings):
+                if r.kind != "wheel":
+                    continue
+                nb_ = i + 1 if i + 1 < len(rings) and rings[i + 1].kind == "disk" else i - 1
+                y = 0.5 * (pos[i] + pos[nb_])
+                m = int(ws._locate(y)[1][0])
+                mem = ws.members[m]
+                ta = x[o + self.tas.dof_index(f"ws/theta@n{m}")]
+                tb = x[o + self.tas.dof_index(f"ws/theta@n{m + 1}")]
+                out.append(abs(mem.GJ * (tb - ta) / mem.L))
+        return np.array(out)
+
+    def receptance(self, freqs, wheel="ws1/wheel1"):
+        """Wheel, rail and relative receptance under the unit wheel-rail force pair.
+
+        Parameters
+        ----------
+        freqs : array_like
+            Frequencies (Hz), > 0.
+        wheel : str
+            Excited wheel.
+
+        Returns
+        -------
+        ndarray (3, n), complex
+            Wheel, rail, relative (m/N).
+        """
+        asm, nb, nt = self.asm, self.nb, self.nt
+        ws, lab = wheel.split("/")
+        iu, ir = asm.dof_index(f"{ws}/u@{lab}"), asm.dof_index(RAIL_UNDER[wheel])
+        f = np.zeros(self.N)
+        f[iu], f[ir] = 1.0, -1.0
+        out = np.empty((3, len(freqs)), complex)
+        D = np.zeros((self.N, self.N), complex)
+        for k, fk in enumerate(np.asarray(freqs, float)):
+            w = 2 * math.pi * fk
+            D[:] = 1j * w * self.C
+            D[:nb, :nb] += asm.dynamic_stiffness(w)
+            Dt = self.tas.dynamic_stiffness(w)
+            D[nb:nb + nt, nb:nb + nt] += Dt
+            D[nb + nt:, nb + nt:] += Dt
+            x = np.linalg.solve(D, f)
+            out[:, k] = x[iu], x[ir], x[iu] - x[ir]
+        return out
+
+
+def vertical_cushions(ks, p, contrast=0.0, mass_contrast=0.0):
+    """Over-sleeper and between-sleepers vertical cushions from the search parameters.
+
+    Parameters
+    ----------
+    ks : float
+        The paper's static track stiffness (N/m); ``k1`` follows from it.
+    p : dict
+        ``m1, m2, m3, k2, f_pp, d1, d2, d3`` of the mean cushion (``k_cy`` ignored).
+    contrast : float
+        Stiffness contrast ``c``: ``k_s = k (1 + c)``, ``k_b = k (1 - c)`` for
+        ``k1, k2, k3``, so that the mean (2.2) cushion is unchanged.
+    mass_contrast : float
+        The same for the rail masses ``m2, m3`` (the rail over the sleeper
+        carries the fastening), ``m_s = m (1 + c_m)``, ``m_b = m (1 - c_m)``.
+
+    Returns
+    -------
+    (dict, dict) or None
+        Over-sleeper and between-sleepers ``VerticalCushion`` fields, ``None``
+        when the static stiffness cannot be reached (``k1 <= 0``).
+    """
+    k3 = p["m3"] * (2 * math.pi * p["f_pp"]) ** 2
+    inv = 1.0 / ks - 1.0 / p["k2"] - 1.0 / k3
+    if inv <= 0.05 / ks:
+        return None
+    mean = dict(m1=p["m1"], m2=p["m2"], m3=p["m3"], k1=2.0 / inv, k2=p["k2"], k3=k3,
+                d1=p["d1"], d2=p["d2"], d3=p["d3"])
+    over, between = dict(mean), dict(mean)
+    for k in ("k1", "k2", "k3"):
+        over[k], between[k] = mean[k] * (1 + contrast), mean[k] * (1 - contrast)
+    for k in ("m2", "m3"):
+        over[k], between[k] = mean[k] * (1 + mass_contrast), mean[k] * (1 - mass_contrast)
+    return over, between
+
+
+def track_from_vector(base: Track, p, contrast=0.0, mass_contrast=0.0):
+    """A copy of ``base`` with the vertical cushions and ``k_cy`` of the search parameters.
+
+    Returns ``None`` when ``p`` is not admissible (see :func:`vertical_cushions`).
+    """
+    vc = vertical_cushions(base.nominal_static_stiffness, p, contrast, mass_contrast)
+    if vc is None:
+        return None
+    c = base.cushion
+    cush = dataclasses.replace(
+        c, vertical_over_sleeper=dataclasses.replace(c.vertical_over_sleeper, **vc[0]),
+        vertical_between_sleepers=dataclasses.replace(c.vertical_between_sleepers, **vc[1]))
+    coup = dataclasses.replace(base.coupling, k_cy=float(p["k_cy"]))
+    return dataclasses.replace(base, cushion=cush, coupling=coup)
+
+
+def fig8_curves(bogie, tracks, freqs=FIG8_FREQS, v0=FIG8_V0, output=FIG8_OUTPUT):
+    """``|alpha|`` of the Fig. 8 output for each track (dict name -> array)."""
+    return {n: np.abs(DirectFRF(bogie, t, v0).receptance(freqs)[output]) for n, t in tracks.items()}
+
+
+def _peaks(freqs, y, prominence=0.02):
+    """Local maxima (prominence relative to the maximum), positions refined by a parabola."""
+    idx = scipy.signal.find_peaks(y, prominence=prominence * y.max())[0]
+    pf = freqs[idx].astype(float)
+    for j, i in enumerate(idx):
+        if 0 < i < len(y) - 1 and abs((freqs[i + 1] - freqs[i]) - (freqs[i] - freqs[i - 1])) < 1e-9:
+            a, b, c = np.log(y[i - 1:i + 2])
+            den = a - 2 * b + c
+            if den < 0:
+                pf[j] = freqs[i] + 0.5 * (a - c) / den * (freqs[i + 1] - freqs[i])
+    return pf, y[idx]
+
+
+def _band_mean(freqs, y, lo, hi):
+    s = (freqs >= lo) & (freqs < hi)
+    return float(np.mean(y[s])) if np.any(s) else float("nan")
+
+
+def third_octave_bands(f_lo=155.0, f_hi=1300.0):
+    """Third-octave bands (lower, upper edge) from the first centre above ``f_lo``."""
+    centres = 1000.0 * 2.0 ** (np.arange(-30, 11) / 3.0)
+    out = []
+    for c in centres:
+        lo, hi = c * 2 ** (-1 / 6), c * 2 ** (1 / 6)
+        if lo >= f_lo and hi <= f_hi:
+            out.append((float(lo), float(hi)))
+    return out
+
+
+def fig8_checks(freqs, curves):
+    """The Fig. 8 statements measured on three curves (dict soft/hard/very_hard).
+
+    Returns
+    -------
+    dict
+        Measured numbers and a boolean per statement (``ok_*``).
+    """
+    T = FIG8_TARGETS
+    out = {}
+    sel = (freqs >= 20.0) & (freqs <= 300.0)
+    for n, y in curves.items():
+        pf, py = _peaks(freqs[sel], y[sel])
+        i = int(np.argmax(py)) if len(py) else 0
+        out[n] = {"main_hz": float(pf[i]) if len(pf) else float("nan"), "main_height": float(y[sel].max()),
+                  "peaks_hz": [float(a) for a in pf], "peak_rel_heights": [float(b / y.max()) for b in py]}
+    s, h, v = curves["soft"], curves["hard"], curves["very_hard"]
+    sp = out["soft"]["peaks_hz"]
+    out["ok_soft_peaks"] = all(any(lo <= f <= hi for f in sp) for lo, hi in T["soft_peaks"])
+    out["ok_hard_main"] = T["hard_main"][0] <= out["hard"]["main_hz"] <= T["hard_main"][1]
+    out["ok_hard_local"] = any(T["hard_local"][0] <= f <= T["hard_local"][1] for f in out["hard"]["peaks_hz"])
+    out["ok_very_hard_main"] = T["very_hard_main"][0] <= out["very_hard"]["main_hz"] <= T["very_hard_main"][1]
+    hs = [out[n]["main_height"] for n in ("hard", "very_hard", "soft")]
+    out["heights_hard_vh_soft"] = hs
+    out["ok_heights"] = hs[0] > hs[1] > hs[2]
+    lo, hi = T["soft_above_band"]
+    ex = T["soft_above_exception"]
+    b = (freqs >= lo) & (freqs <= hi) & ~((freqs >= ex[0]) & (freqs <= ex[1]))
+    out["soft_above_fraction"] = float(np.mean(s[b] >= np.maximum(h[b], v[b])))
+    out["ok_soft_above"] = out["soft_above_fraction"] == 1.0
+    b = np.zeros_like(freqs, bool)
+    for lo, hi in T["hard_above_bands"]:
+        b |= (freqs >= lo) & (freqs <= hi)
+    out["hard_above_fraction"] = float(np.mean(np.minimum(h[b], v[b]) >= s[b]))
+    out["ok_hard_above"] = out["hard_above_fraction"] == 1.0
+    ratios = []
+    for lo, hi in third_octave_bands(T["similar_above"]):
+        m = [_band_mean(freqs, c, lo, hi) for c in (s, h, v)]
+        if all(np.isfinite(m)):
+            ratios.append(max(m) / min(m))
+    out["band_ratio_max_above_155"] = float(max(ratios)) if ratios else float("nan")
+    out["ok_similar_above"] = bool(ratios) and max(ratios) <= T["similar_factor"]
+    hi_peak = 0.0
+    for n, y in curves.items():
+        a = freqs > T["no_peak_above"]
+        pf, py = _peaks(freqs[a], y[a], prominence=0.0) if np.sum(a) > 3 else ([], [])
+        # a local maximum above 250 Hz, or the value at the edge if it is still rising
+        cand = list(py) + [y[a][0]]
+        hi_peak = max(hi_peak, float(max(cand) / y.max()))
+    out["max_rel_height_above_250"] = hi_peak
+    out["ok_no_peak_above_250"] = hi_peak <= 0.5
+    out["n_ok"] = int(sum(bool(v) for k, v in out.items() if k.startswith("ok_")))
+    return out
+
+
+def _dist(x, lo, hi):
+    return 0.0 if lo <= x <= hi else min(abs(x - lo), abs(x - hi))
+
+
+def fig8_penalty(freqs, curves, breakdown=False):
+    """Scalar penalty of the Fig. 8 statements (0 when all hold with margin).
+
+    With ``breakdown=True`` a dict of the terms is returned instead.
+    """
+    T = FIG8_TARGETS
+    terms = {}
+    sel = (freqs >= 20.0) & (freqs <= 300.0)
+    info = {}
+    for n, y in curves.items():
+        pf, py = _peaks(freqs[sel], y[sel])
+        fm = float(pf[np.argmax(py)]) if len(pf) else float(freqs[sel][np.argmax(y[sel])])
+        info[n] = (pf, py, fm, float(y[sel].max()))
+
+    def near(n, lo, hi):
+        pf = info[n][0]
+        return min((_dist(f, lo, hi) for f in pf), default=50.0) / 5.0
+
+    for j, (lo, hi) in enumerate(T["soft_peaks"]):
+        terms[f"soft_peak_{j}"] = near("soft", lo, hi)
+    terms["hard_main"] = _dist(info["hard"][2], *T["hard_main"]) / 5.0
+    terms["hard_local"] = near("hard", *T["hard_local"])
+    terms["very_hard_main"] = _dist(info["very_hard"][2], *T["very_hard_main"]) / 5.0
+    hh, hv, hs = info["hard"][3], info["very_hard"][3], info["soft"][3]
+    margin = math.log(1.1)
+    terms["heights"] = 3 * max(0.0, margin - math.log(hh / hv)) + 3 * max(0.0, margin - math.log(hv / hs))
+    s, h, v = curves["soft"], curves["hard"], curves["very_hard"]
+    lo, hi = T["soft_above_band"]
+    ex = T["soft_above_exception"]
+    b = (freqs >= lo) & (freqs <= hi) & ~((freqs >= ex[0]) & (freqs <= ex[1]))
+    terms["soft_above"] = 3 * float(np.mean(np.maximum(0.0, np.log(np.maximum(h[b], v[b]) * 1.05 / s[b]))))
+    b = np.zeros_like(freqs, bool)
+    for lo, hi in T["hard_above_bands"]:
+        b |= (freqs >= lo) & (freqs <= hi)
+    terms["hard_above"] = 3 * float(np.mean(np.maximum(0.0, np.log(s[b] * 1.05 / np.minimum(h[b], v[b])))))
+    terms["similar_above"] = 0.0
+    for lo, hi in third_octave_bands(T["similar_above"]):
+        m = [_band_mean(freqs, c, lo, hi) for c in (s, h, v)]
+        terms["similar_above"] += max(0.0, math.log(max(m) / min(m)) - math.log(0.95 * T["similar_factor"]))
+    a = freqs > T["no_peak_above"]
+    terms["no_peak_above"] = sum(3 * max(0.0, float(y[a].max() / y.max()) - 0.45) for y in curves.values())
+    return terms if breakdown else float(sum(terms.values()))
+
+
+def _clip(x, lo, hi):
+    eps = 1e-9 * (hi - lo)
+    return min(max(x, lo + eps), hi - eps)
+
+
+def _unpack(z, name):
+    return {k: float(math.exp(zi)) for k, zi in zip(PARAMS, z)}
+
+
+def _bounds(name):
+    return [(math.log(RANGES[k][name][0]), math.log(RANGES[k][name][1])) for k in PARAMS]
+
+
+def identify_fig8(bogie, tracks, names=("hard", "very_hard", "soft"), sweeps=2, maxiter=12,
+                  popsize=6, seed=1, freqs=FIG8_FREQS, v0=FIG8_V0, starts=None, log=None):
+    """Block-coordinate search of the mean vertical cushions against :func:`fig8_penalty`.
+
+    Each track in turn is searched with :func:`scipy.optimize.differential_evolution`
+    (log parameters inside :data:`RANGES`, fixed seed: deterministic) while the
+    other two curves are held.
+
+    Parameters
+    ----------
+    bogie : Bogie
+    tracks : dict
+        ``{name: Track}`` starting tracks (their cushions give the held curves).
+    names : sequence of str
+        Order of the blocks.
+    sweeps, maxiter, popsize, seed : int
+        Search effort.
+    starts : dict, optional
+        ``{name: parameter dict}`` to seed the population.
+    log : callable, optional
+        Called with a progress message after each generation.
+
+    Returns
+    -------
+    params : dict
+        ``{name: parameter dict}``.
+    history : list
+        Penalty after each block.
+    """
+    from scipy.optimize import differential_evolution
+
+    tracks = dict(tracks)
+    params = dict(starts or {})
+    curves = fig8_curves(bogie, tracks, freqs, v0)
+    history = []
+    for sweep in range(sweeps):
+        for n in names:
+            base = tracks[n]
+
+            def cost(z, n=n, base=base):
+                p = _unpack(z, n)
+                tr = track_from_vector(base, p)
+                if tr is None:
+                    return 1e3
+                c = dict(curves)
+                c[n] = np.abs(DirectFRF(bogie, tr, v0).receptance(freqs)[FIG8_OUTPUT])
+                return fig8_penalty(freqs, c)
+
+            x0 = None
+            if n in params:
+                x0 = [_clip(math.log(params[n][k]), lo, hi) for k, (lo, hi) in zip(PARAMS, _bounds(n))]
+            def cb(xk, convergence=None, n=n):
+                if log is not None:
+                    log(f"sweep {sweep} {n}: best {cost(xk):.4f}")
+
+            res = differential_evolution(cost, _bounds(n), maxiter=maxiter, popsize=popsize,
+                                         seed=seed + sweep, x0=x0, polish=False, tol=1e-6,
+                                         init="sobol", callback=cb)
+            params[n] = _unpack(res.x, n)
+            tracks[n] = track_from_vector(base, params[n])
+            curves[n] = np.abs(DirectFRF(bogie, tracks[n], v0).receptance(freqs)[FIG8_OUTPUT])
+            history.append((sweep, n, float(res.fun)))
+    return params, history
+
+
+#: The simulated cases of Sec. 4.3 (track, v0 in m/s) and the paper's numbers:
+#: Q amplitude / static of the right wheels of wheelsets 1 and 2, torque amplitude (N m).
+SIM_CASES = {
+    "soft": {"v0": 58.2, "Q": (0.14, None), "torque": 200.0},
+    "hard": {"v0": 75.6, "Q": (0.38, 0.18), "torque": 400.0},
+    "very_hard": {"v0": 67.2, "Q": (0.25, 0.20), "torque": 300.0},
+}
+
+
+def simulation_checks(bogie, tracks, t_end=0.6, t_from=0.3, f_max=2000.0, names=None):
+    """Run the simulations of Figs. 9, 10 and the very hard case and measure them.
+
+    Amplitude = half peak-to-peak in ``[t_from, t_end]`` (after the run-in).
+
+    Parameters
+    ----------
+    bogie : Bogie
+    tracks : dict
+        ``{name: Track}``.
+    t_end, t_from : float
+        Run length and start of the evaluated window (s).
+    f_max : float
+        Modal basis (Hz).
+    names : sequence of str, optional
+        Subset of :data:`SIM_CASES`.
+
+    Returns
+    -------
+    dict
+        Per track: ``Q_ratio`` (ws1 right, ws2 right), ``torque_n_m`` (largest of
+        each wheelset), their dominant frequencies, the sleeper and unbalance
+        frequencies.
+    """
+    from .system import System
+
+    out = {}
+    for n in names or SIM_CASES:
+        v0 = SIM_CASES[n]["v0"]
+        res = System(bogie, tracks[n], v0=v0).simulate(t_end, f_max=f_max)
+        s = res.summary(t_from=t_from)
+        q = s["Q"]
+        tq = s["torque"]
+        out[n] = {
+            "success": bool(res.success), "v0_m_per_s": v0,
+            "sleeper_hz": v0 / tracks[n].sleeper_spacing,
+            "unbalance_hz": v0 / bogie.wheel.radius / (2 * math.pi),
+            "Q_ratio": [float(q["amplitude"][i] / q["mean"][i]) for i in (1, 3)],
+            "Q_ratio_all": [float(q["amplitude"][i] / q["mean"][i]) for i in range(4)],
+            "Q_dominant_hz": [_strongest_line(res.t, res.Q[i], t_from) for i in (1, 3)],
+            "torque_n_m": [float(max(tq["amplitude"][0:2])), float(max(tq["amplitude"][2:4]))],
+            "torque_dominant_hz": [_strongest_line(res.t, res.torque[i], t_from) for i in (0, 2)],
+        }
+    return out
+
+
+def _strongest_line(t, x, t_from):
+    """Frequency (Hz) of the largest line of the Hann-windowed spectrum of ``x`` after ``t_from``."""
+    m = t >= t_from
+    t, x = t[m], x[m]
+    y = (x - x.mean()) * np.hanning(x.size)
+    S = np.abs(np.fft.rfft(y))
+    f = np.fft.rfftfreq(x.size, float(np.mean(np.diff(t))))
+    i = int(np.argmax(S[1:])) + 1
+    if 1 <= i < S.size - 1:  # parabolic refinement on the log spectrum
+        a, b, c = np.log(S[i - 1:i + 2] + 1e-300)
+        den = a - 2 * b + c
+        if den < 0:
+            return float(f[i] + 0.5 * (a - c) / den * (f[1] - f[0]))
+    return float(f[i])
+
+
+#: Bands of the Q amplitude / static force (right wheels of wheelsets 1, 2) from
+#: the issue's reading of Sec. 4.3; ``None``: no separate bound (soft: ws1 >= ws2).
+Q_BANDS = {"soft": ((0.10, 0.18), None), "hard": ((0.30, 0.46), (0.13, 0.23)),
+           "very_hard": ((0.19, 0.31), (0.15, 0.25))}
+
+#: Range of the over/between stiffness contrast c of :func:`vertical_cushions`:
+#: static stiffness ratio (1 + c)/(1 - c) between 1.01 and 1.25 (reference model of
+#: the discretely supported UIC60 rail: 1.02-1.19 for pads of 50-1000 MN/m, docs/model.md).
+CONTRAST_RANGE = (0.005, 0.111)
+
+
+def q_estimate(bogie, track, v0):
+    """Linear estimate of the Q amplitude / static of the right wheels (ws1, ws2).
+
+    Sum of the sleeper-passing line (:meth:`DirectFRF.sleeper_line`) and the
+    unbalance line (:meth:`DirectFRF.unbalance_line`): the half peak-to-peak of
+    two incommensurate lines is the sum of their amplitudes.  Against the
+    nonlinear simulation: within 0.01-0.04 (docs/model.md).
+
+    Returns
+    -------
+    total : ndarray (2,)
+    sleeper : ndarray (2,)
+    unbalance : ndarray (2,)
+    """
+    d = DirectFRF(bogie, track, v0)
+    s = d.sleeper_line()[[1, 3]]
+    u = d.unbalance_line()[[1, 3]]
+    return s + u, s, u
+
+
+def mode_count_penalty(bogie, track, Omega=120.8):
+    """Cheap Sec. 4.1 proxy on the hard track from Wittrick-Williams counts (no root search).
+
+    ``N(f)`` = number of bending natural frequencies below ``f`` at ``Omega``.
+    Required: ``N(250 Hz) = 25``; ``N(0.98 f10) = 9``, ``N(1.02 f11) >= 11``,
+    ``N(0.98 f12) <= 11``, ``N(1.02 f12) >= 12`` with the paper's f10-f12 (the
+    characters are checked afterwards with :func:`modes_checks`).
+
+    Returns
+    -------
+    float
+    """
+    from .bogie import PAPER_HARD_120_8
+
+    asm = BogieModel(bogie, track).bending_assembly(Omega)
+
+    def N(f):
+        return asm.count(2 * math.pi * f)
+
+    f10, f11, f12 = PAPER_HARD_120_8[9:12]
+    pen = 2.0 * abs(N(250.0) - 25)
+    pen += 2.0 * abs(N(0.98 * f10) - 9)
+    pen += 2.0 * max(0, 11 - N(1.02 * f11))
+    pen += 2.0 * max(0, N(0.98 * f12) - 11)
+    pen += 2.0 * max(0, 12 - N(1.02 * f12))
+    return pen
+
+
+def q_penalty(name, total, sleeper, unbalance):
+    """Penalty of the Sec. 4.3 Q statements for one track (0 when they hold)."""
+    b1, b2 = Q_BANDS[name]
+    pen = _dist(total[0], *b1) / 0.02
+    if b2 is not None:
+        pen += _dist(total[1], *b2) / 0.02
+    else:
+        pen += max(0.0, total[1] - total[0]) / 0.01
+    # the sleeper-passing line is the fundamental of Q
+    pen += sum(max(0.0, u - s) for s, u in zip(sleeper, unbalance)) / 0.02
+    return pen
+
+
+PARAMS_Q = PARAMS + ("contrast",)
+
+
+def _bounds_q(name):
+    return _bounds(name) + [(math.log(CONTRAST_RANGE[0]), math.log(CONTRAST_RANGE[1]))]
+
+
+def _unpack_q(z):
+    p = {k: float(math.exp(zi)) for k, zi in zip(PARAMS_Q, z)}
+    return p
+
+
+def identify(bogie, tracks, starts, names=("hard", "very_hard", "soft"), sweeps=1, maxiter=15,
+             popsize=7, seed=21, freqs=None, q_weight=1.0, log=None):
+    """Joint search of the vertical cushions against Fig. 8 and the Q amplitudes of Sec. 4.3.
+
+    Block-coordinate differential evolution (one track at a time, the other two
+    Fig. 8 curves held), log parameters inside :data:`RANGES` and
+    :data:`CONTRAST_RANGE`, deterministic for a given ``seed``.  Cost of a track:
+    :func:`fig8_penalty` of the three curves + ``q_weight`` x :func:`q_penalty` of
+    the linear Q estimate at the track's Sec. 4.3 speed.
+
+    Parameters
+    ----------
+    bogie : Bogie
+    tracks : dict
+        ``{name: Track}`` base tracks (non-vertical data are kept).
+    starts : dict
+        ``{name: parameter dict}`` (with ``contrast``) seeding the population and
+        giving the held curves.
+    names, sweeps, maxiter, popsize, seed :
+        Order of the blocks and search effort.
+    freqs : array_like, optional
+        FRF grid, default 3 Hz steps to 300 Hz and 20 points to 1300 Hz.
+    q_weight : float
+    log : callable, optional
+        Progress messages.
+
+    Returns
+    -------
+    params : dict
+    history : list of (sweep, name, cost)
+    """
+    from scipy.optimize import differential_evolution
+
+    if freqs is None:
+        freqs = np.concatenate([np.arange(2.0, 300.0, 3.0), np.geomspace(300.0, 1300.0, 20)])
+    params = {n: dict(p) for n, p in starts.items()}
+    cur = {n: track_from_vector(tracks[n], params[n]) for n in tracks}
+    curves = fig8_curves(bogie, cur, freqs)
+    history = []
+
+    def evaluate(n, p):
+        tr = track_from_vector(tracks[n], p, contrast=p["contrast"])
+        if tr is None:
+            return 1e3, None
+        c = dict(curves)
+        c[n] = np.abs(DirectFRF(bogie, tr, FIG8_V0).receptance(freqs)[FIG8_OUTPUT])
+        tot, s, u = q_estimate(bogie, tr, SIM_CASES[n]["v0"])
+        pen = fig8_penalty(freqs, c) + q_weight * q_penalty(n, tot, s, u)
+        if n == "hard":
+            pen += mode_count_penalty(bogie, tr)
+        return pen, c[n]
+
+    for sweep in range(sweeps):
+        for n in names:
+            def cost(z, n=n):
+                return evaluate(n, _unpack_q(z))[0]
+
+            def cb(xk, convergence=None, n=n):
+                if log is not None:
+                    log(f"sweep {sweep} {n}: best {cost(xk):.4f}")
+
+            lo_hi = _bounds_q(n)
+            x0 = [_clip(math.log(params[n][k]), lo, hi) for k, (lo, hi) in zip(PARAMS_Q, lo_hi)]
+            res = differential_evolution(cost, lo_hi, maxiter=maxiter, popsize=popsize,
+                                         seed=seed + 7 * sweep + len(n), x0=x0, polish=False,
+                                         tol=1e-8, init="sobol", callback=cb)
+            params[n] = _unpack_q(res.x)
+            curves[n] = evaluate(n, params[n])[1]
+            history.append((sweep, n, float(res.fun)))
+    return params, history
+
+
+def modes_checks(bogie, track, Omega=120.8):
+    """The Sec. 4.1 statements on the hard track: f1-f12 by character, mode counts.
+
+    Returns
+    -------
+    dict
+        ``residuals_percent`` (12, matched by character, ``None`` if unmatched),
+        ``max_abs_residual_percent``, ``n_bending_0_250`` (at ``Omega``),
+        ``n_torsion_0_1300`` (bogie, both wheelsets).
+    """
+    from .bogie import PAPER_HARD_120_8
+    from .identify_bogie import paper_mode_frequencies
+
+    matched = paper_mode_frequencies(bogie, track, Omega=Omega)
+    res = []
+    for k, m in matched:
+        fp = PAPER_HARD_120_8[k - 1]
+        res.append(None if m is None else 100.0 * (m.f_hz / fp - 1.0))
+    bm = BogieModel(bogie, track)
+    nb = len(bm.bending(250.0, Omega=Omega))
+    nt = len(bm.torsion(1300.0, bogie=True))
+    ok = [abs(r) for r in res if r is not None]
+    return {"residuals_percent": res, "max_abs_residual_percent": max(ok) if len(ok) == 12 else None,
+            "n_bending_0_250": nb, "n_torsion_0_1300": nt}
