@@ -59,7 +59,14 @@ def run(log=None):
     pb, hb = ip.identify(bogie, base, {n: dict(p1[n]) for n in NAMES}, names=("very_hard",),
                          maxiter=18, popsize=7, seed=21, log=log)
     params = {"soft": pa["soft"], "hard": pa["hard"], "very_hard": pb["very_hard"]}
-    return params, {"stage1": h1, "stage2a": ha, "stage2b": hb}
+    # stage 3: hard again with the exact pinned-pinned k3 (the search's k3 = m3 (2 pi f_pp)^2
+    # puts its third frequency at 1.4-1.6 kHz; solving k3 exactly moved f12 by +3.3 %)
+    s3 = {n: dict(p) for n, p in params.items()}
+    s3["soft"]["k3_exact"] = 1.0  # held soft curve as build_tracks makes it
+    pc, hc = ip.identify(bogie, base, s3, names=("hard",), maxiter=6, popsize=6, seed=31, log=log,
+                         exact_pp=True)
+    params["hard"] = dict(pc["hard"], exact_pp=1.0)
+    return params, {"stage1": h1, "stage2a": ha, "stage2b": hb, "stage3": hc}
 
 
 def build_tracks(params):
@@ -69,7 +76,23 @@ def build_tracks(params):
     out = {}
     for n in NAMES:
         p = params[n]
-        t = ip.track_from_vector(presets.track(n + "_reference"), p, contrast=p["contrast"])
+        base = presets.track(n + "_reference")
+        t = ip.track_from_vector(base, p, contrast=p["contrast"])
+        if p.get("exact_pp") or not ip.pinned_pinned_in_range(t):
+            # the search's k3 = m3 (2 pi f_pp)^2 misplaces the third frequency: solve k3 exactly
+            q = ip.exact_pinned_pinned(base.nominal_static_stiffness, p)
+            t = ip.track_from_vector(base, q, contrast=p["contrast"])
+            for _ in range(3):  # keep both positions inside 900-1200 Hz (contrast spreads them)
+                c = t.cushion
+                f3 = [ip._third_frequency(v.m1, v.m2, v.m3, v.k1, v.k2, v.k3)
+                      for v in (c.vertical_over_sleeper, c.vertical_between_sleepers)]
+                if f3[0] <= 1200.0 and f3[1] >= 900.0:
+                    break
+                scale = 1199.0 / f3[0] if f3[0] > 1200.0 else 901.0 / f3[1]
+                q = ip.exact_pinned_pinned(base.nominal_static_stiffness, dict(p, f_pp=q["f_pp"] * scale))
+                t = ip.track_from_vector(base, q, contrast=p["contrast"])
+            params[n]["k3_exact"] = q["k3"]
+            params[n]["f_pp_exact"] = q["f_pp"]
         out[n] = dataclasses.replace(t, name=n)
     return out
 
@@ -87,7 +110,9 @@ def write_presets(params, out_dir=None):
             for f in ("m1", "m2", "m3", "d1", "d2", "d3"):
                 src[f"{key}.{f}"] = f"{tag}; range {ip.RANGES[f][n]} (docs/model.md)"
             src[f"{key}.k2"] = f"{tag}; mean in {ip.RANGES['k2'][n]}, x (1 {sign} c), {c}"
-            src[f"{key}.k3"] = (f"{tag}; m3 (2 pi f_pp)^2, f_pp = {p['f_pp']:.1f} Hz in "
+            how = ("solved for the third natural frequency of the mean cushion at f_pp"
+                   if "k3_exact" in p else "m3 (2 pi f_pp)^2")
+            src[f"{key}.k3"] = (f"{tag}; {how}, f_pp = {p['f_pp']:.1f} Hz in "
                                 f"{ip.RANGES['f_pp'][n]} Hz, x (1 {sign} c), {c}")
             src[f"{key}.k1"] = (f"{tag}; from the static stiffness {t.nominal_static_stiffness:.3g} N/m "
                                 f"of the mean cushion, x (1 {sign} c), {c}")

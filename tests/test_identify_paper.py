@@ -1,10 +1,36 @@
-"""The paper-consistent parameter set (issue 10) and the (3.17) phase-free FRF sum."""
+"""The paper-consistent parameter set (issue 10) and the (3.17) phase-free FRF sum.
+
+The shipped presets ``soft``, ``hard``, ``very_hard`` carry vertical cushions identified
+to the paper's forced response (``python scripts/identify_paper.py``,
+:mod:`bogietrack.identify_paper`).  Statements of the paper that the set does not reach
+are ``xfail(strict=True)``: they fail loudly as soon as a change reaches them, so that
+docs/model.md ("Track identified to the paper") is revised.
+"""
 
 import numpy as np
+import pytest
 
 import bogietrack as bt
+from bogietrack import identify_paper as ip
+from bogietrack.system import track_result
 
 BOGIE = bt.presets.bogie("25ANa")
+NAMES = ("soft", "hard", "very_hard")
+STATIC = {"soft": 0.82e8, "hard": 2.03e8, "very_hard": 3.0e8}
+
+
+@pytest.fixture(scope="module")
+def tracks():
+    return {n: bt.presets.track(n) for n in NAMES}
+
+
+@pytest.fixture(scope="module")
+def fig8(tracks):
+    """The Fig. 8 statements on the modal FRF (2000 Hz basis, residual), v0 = 55.6 m/s."""
+    f = ip.FIG8_FREQS
+    curves = {n: np.abs(bt.System(BOGIE, t, v0=ip.FIG8_V0).frf(f)
+                        .receptance["wheel"]) for n, t in tracks.items()}
+    return ip.fig8_checks(f, curves)
 
 
 def test_paper_formula_uses_abs_v_and_is_non_negative():
@@ -14,3 +40,137 @@ def test_paper_formula_uses_abs_v_and_is_non_negative():
                                                         formula="paper")
     assert np.all(r.paper_sum >= 0.0)
     assert np.all(r.paper_sum >= np.abs(r.receptance["relative"]) * (1 - 1e-9))
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_static_stiffness_within_1_percent(tracks, name):
+    res = track_result(tracks[name], with_reference=False)
+    assert res.static_stiffness_vertical_n_per_m == pytest.approx(STATIC[name], rel=0.01)
+
+
+@pytest.mark.parametrize("name", NAMES)
+@pytest.mark.parametrize("direction", ["vertical", "lateral"])
+@pytest.mark.parametrize("position", ["over_sleeper", "between_sleepers"])
+def test_three_resonances_pinned_pinned_900_1200(tracks, name, direction, position):
+    res = track_result(tracks[name], with_reference=False)
+    fn = res.extra["natural_frequencies_hz"][direction][position]
+    r = res.resonances_hz[direction][position]
+    assert len(r) == 3 and r[0] < r[1] < r[2]
+    if direction == "vertical":
+        assert 900.0 <= fn[2] <= 1200.0
+    else:  # lateral cushions are the reference set's, unchanged (lateral pinned-pinned ~550 Hz)
+        ref = track_result(bt.presets.track(name + "_reference"), with_reference=False)
+        assert fn == ref.extra["natural_frequencies_hz"][direction][position]
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_parameters_inside_documented_ranges(name):
+    """Every searched number of the mean vertical cushion lies inside its range of RANGES."""
+    t = bt.presets.track(name)
+    o, b = t.cushion.vertical_over_sleeper, t.cushion.vertical_between_sleepers
+    for k in ("m1", "m2", "m3", "k2", "d1", "d2", "d3"):
+        lo, hi = ip.RANGES[k][name]
+        assert lo <= 0.5 * (getattr(o, k) + getattr(b, k)) <= hi, k
+    lo, hi = ip.RANGES["k_cy"][name]
+    assert lo <= t.coupling.k_cy <= hi
+    c = (o.k2 - b.k2) / (o.k2 + b.k2)
+    assert ip.CONTRAST_RANGE[0] <= c <= ip.CONTRAST_RANGE[1]
+
+
+def test_modes_hard_track_still_met(tracks):
+    """Sec. 4.1 on the new hard track: f1-f12 within 2 % with their characters, 25 + 6 modes."""
+    m = ip.modes_checks(BOGIE, tracks["hard"])
+    assert m["max_abs_residual_percent"] is not None and m["max_abs_residual_percent"] < 2.0, m
+    assert m["n_bending_0_250"] == 25
+    assert m["n_torsion_0_1300"] == 6
+
+
+def test_direct_frf_matches_modal_frf():
+    """The cheap search objective against the modal FRF: same peaks (< 1 Hz), main height 2 %."""
+    f = np.arange(20.0, 300.0, 1.0)
+    t = bt.presets.track("hard")
+    yd = np.abs(ip.DirectFRF(BOGIE, t).receptance(f)[0])
+    ym = np.abs(bt.System(BOGIE, t).frf(f).receptance["wheel"])
+    pd, _ = ip._peaks(f, yd, 0.05)
+    pm, _ = ip._peaks(f, ym, 0.05)
+    assert len(pd) == len(pm)
+    assert np.max(np.abs(pd - pm)) < 1.0
+    assert yd.max() == pytest.approx(ym.max(), rel=0.02)
+
+
+def test_q_estimate_matches_simulation():
+    """Linear Q estimate (sleeper line + unbalance line) against the 0.6 s simulation."""
+    t = bt.presets.track("hard")
+    tot, _, _ = ip.q_estimate(BOGIE, t, 75.6)
+    sim = ip.simulation_checks(BOGIE, {"hard": t}, names=["hard"])["hard"]
+    np.testing.assert_allclose(sim["Q_ratio"], tot, atol=0.04)
+
+
+_UNMET = "not reached by the shipped set; bounds and searches in docs/model.md (issue 10)"
+FIG8_MET = {"ok_no_peak_above_250"}
+FIG8_ALL = ("ok_soft_peaks", "ok_hard_main", "ok_hard_local", "ok_very_hard_main", "ok_heights",
+            "ok_soft_above", "ok_hard_above", "ok_similar_above", "ok_no_peak_above_250")
+
+
+@pytest.mark.parametrize("key", [k if k in FIG8_MET else
+                                 pytest.param(k, marks=pytest.mark.xfail(strict=True, reason=_UNMET))
+                                 for k in FIG8_ALL])
+def test_fig8_statement(fig8, key):
+    """Each Fig. 8 statement of Sec. 4.2 on the modal FRF (fig8_checks)."""
+    assert fig8[key], {n: fig8[n] for n in NAMES}
+
+
+@pytest.fixture(scope="module")
+def q_linear(tracks):
+    return {n: ip.q_estimate(BOGIE, tracks[n], ip.SIM_CASES[n]["v0"]) for n in NAMES}
+
+
+@pytest.mark.parametrize("name", ["soft", pytest.param("hard", marks=pytest.mark.xfail(
+    strict=True, reason=_UNMET)), "very_hard"])
+def test_q_amplitude_and_sleeper_fundamental(q_linear, name):
+    """Sec. 4.3: Q amplitude / static per wheelset in the issue's bands, v0/l_s the strongest line."""
+    tot, s, u = q_linear[name]
+    assert ip.q_penalty(name, tot, s, u) == 0.0, (tot, s, u)
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_sleeper_line_is_the_fundamental_of_q(q_linear, name):
+    _, s, u = q_linear[name]
+    assert np.all(s > u)
+
+
+@pytest.mark.xfail(strict=True, reason=_UNMET)
+def test_torque_amplitudes():
+    """200 / 400 / 300 N m +/- 30 % at Omega/2pi (soft, hard, very hard): unbalance line."""
+    for n, T in (("soft", 200.0), ("hard", 400.0), ("very_hard", 300.0)):
+        d = ip.DirectFRF(BOGIE, bt.presets.track(n), ip.SIM_CASES[n]["v0"])
+        assert 0.7 * T <= d.unbalance_torque().max() <= 1.3 * T
+
+
+@pytest.mark.slow
+def test_identification_reproduces_presets(tmp_path):
+    """``python scripts/identify_paper.py`` regenerates the shipped presets (about an hour)."""
+    import dataclasses
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "scripts" / "identify_paper.py"
+    spec = importlib.util.spec_from_file_location("identify_paper_script", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    params, _ = mod.run()
+    new = mod.build_tracks(params)
+
+    def flat(o, p=""):
+        for f in dataclasses.fields(o):
+            v = getattr(o, f.name)
+            if dataclasses.is_dataclass(v):
+                yield from flat(v, f"{p}.{f.name}")
+            elif isinstance(v, float):
+                yield f"{p}.{f.name}", v
+
+    for n in NAMES:
+        a, b = dict(flat(new[n])), dict(flat(bt.presets.track(n)))
+        assert a.keys() == b.keys()
+        for k in a:  # deterministic search; allow for BLAS round-off between machines
+            assert a[k] == pytest.approx(b[k], rel=1e-4), (n, k)

@@ -289,6 +289,59 @@ class DirectFRF:
         return out
 
 
+def _third_frequency(m1, m2, m3, k1, k2, k3):
+    """Third natural frequency (Hz) of a vertical cushion (symmetric modes, (2.1))."""
+    import scipy.linalg
+
+    M = np.diag([m1, 2 * m2, 2 * m3])
+    K = np.array([[k1 + 2 * k2, -2 * k2, 0.0], [-2 * k2, 2 * k2 + 2 * k3, -2 * k3],
+                  [0.0, -2 * k3, 2 * k3]])
+    return float(np.sqrt(scipy.linalg.eigh(K, M, eigvals_only=True)[2]) / (2 * math.pi))
+
+
+def exact_pinned_pinned(ks, p):
+    """``k3`` (and ``k1``) that put the mean cushion's third natural frequency at ``f_pp``.
+
+    The search uses ``k3 = m3 (2 pi f_pp)^2`` (body 2 at rest in the pinned-pinned
+    mode); with light rail masses over the support body 2 moves against body 3 and
+    the cushion's third frequency lies above ``f_pp``.  This final step solves
+    ``k3`` for the exact third frequency (``k1`` again from the static stiffness).
+
+    Returns
+    -------
+    dict
+        ``p`` with ``k3`` set (used by :func:`vertical_cushions`), or ``None``.
+    """
+    from scipy.optimize import brentq
+
+    def f3(k3):
+        inv = 1.0 / ks - 1.0 / p["k2"] - 1.0 / k3
+        if inv <= 0:
+            return -1.0
+        return _third_frequency(p["m1"], p["m2"], p["m3"], 2.0 / inv, p["k2"], k3) - p["f_pp"]
+
+    hi = p["m3"] * (2 * math.pi * p["f_pp"]) ** 2
+    room = 1.0 / ks - 1.0 / p["k2"] - 0.05 / ks  # k1 finite (as vertical_cushions requires)
+    if room <= 0:
+        return None
+    lo = (1.0 / room) * (1 + 1e-9)
+    if lo >= hi or f3(hi) < 0 or f3(lo) > 0:
+        return None
+    q = dict(p)
+    q["k3"] = brentq(f3, lo, hi, xtol=1e-6 * hi, rtol=1e-12)
+    return q
+
+
+def pinned_pinned_in_range(track, band=(900.0, 1200.0)):
+    """Whether both vertical cushions have their third natural frequency in ``band`` (Hz)."""
+    c = track.cushion
+    for v in (c.vertical_over_sleeper, c.vertical_between_sleepers):
+        f3 = _third_frequency(v.m1, v.m2, v.m3, v.k1, v.k2, v.k3)
+        if not band[0] <= f3 <= band[1]:
+            return False
+    return True
+
+
 def vertical_cushions(ks, p, contrast=0.0, mass_contrast=0.0):
     """Over-sleeper and between-sleepers vertical cushions from the search parameters.
 
@@ -311,7 +364,7 @@ def vertical_cushions(ks, p, contrast=0.0, mass_contrast=0.0):
         Over-sleeper and between-sleepers ``VerticalCushion`` fields, ``None``
         when the static stiffness cannot be reached (``k1 <= 0``).
     """
-    k3 = p["m3"] * (2 * math.pi * p["f_pp"]) ** 2
+    k3 = p["k3"] if "k3" in p else p["m3"] * (2 * math.pi * p["f_pp"]) ** 2
     inv = 1.0 / ks - 1.0 / p["k2"] - 1.0 / k3
     if inv <= 0.05 / ks:
         return None
@@ -712,7 +765,7 @@ def _unpack_q(z):
 
 
 def identify(bogie, tracks, starts, names=("hard", "very_hard", "soft"), sweeps=1, maxiter=15,
-             popsize=7, seed=21, freqs=None, q_weight=1.0, log=None):
+             popsize=7, seed=21, freqs=None, q_weight=1.0, log=None, exact_pp=False):
     """Joint search of the vertical cushions against Fig. 8 and the Q amplitudes of Sec. 4.3.
 
     Block-coordinate differential evolution (one track at a time, the other two
@@ -736,6 +789,9 @@ def identify(bogie, tracks, starts, names=("hard", "very_hard", "soft"), sweeps=
     q_weight : float
     log : callable, optional
         Progress messages.
+    exact_pp : bool
+        Solve ``k3`` for the cushion's exact third natural frequency
+        (:func:`exact_pinned_pinned`) instead of ``m3 (2 pi f_pp)^2``.
 
     Returns
     -------
@@ -746,12 +802,21 @@ def identify(bogie, tracks, starts, names=("hard", "very_hard", "soft"), sweeps=
 
     if freqs is None:
         freqs = np.concatenate([np.arange(2.0, 300.0, 3.0), np.geomspace(300.0, 1300.0, 20)])
-    params = {n: dict(p) for n, p in starts.items()}
-    cur = {n: track_from_vector(tracks[n], params[n]) for n in tracks}
+    params = {n: {k: v for k, v in p.items() if k != "k3_exact"} for n, p in starts.items()}
+    cur = {}
+    for n in tracks:
+        q = params[n]
+        if exact_pp or "k3_exact" in starts[n]:
+            q = exact_pinned_pinned(tracks[n].nominal_static_stiffness, q) or q
+        cur[n] = track_from_vector(tracks[n], q)
     curves = fig8_curves(bogie, cur, freqs)
     history = []
 
     def evaluate(n, p):
+        if exact_pp:
+            p = exact_pinned_pinned(tracks[n].nominal_static_stiffness, p)
+            if p is None:
+                return 1e3, None
         tr = track_from_vector(tracks[n], p, contrast=p["contrast"])
         if tr is None:
             return 1e3, None
@@ -807,3 +872,44 @@ def modes_checks(bogie, track, Omega=120.8):
     ok = [abs(r) for r in res if r is not None]
     return {"residuals_percent": res, "max_abs_residual_percent": max(ok) if len(ok) == 12 else None,
             "n_bending_0_250": nb, "n_torsion_0_1300": nt}
+
+
+def hard_peaks_reachability(bogie, base, maxiter=10, popsize=6, seed=5, log=None):
+    """Evidence search: can the hard track give the paper's peaks while Sec. 4.1 holds?
+
+    Differential evolution over :data:`RANGES` (hard) of the hard-track terms of Fig. 8
+    only (largest peak 126 +/- 5 Hz, a local peak at 82.5 +/- 3.5 Hz, in 5 Hz units) plus
+    :func:`mode_count_penalty`.  A best cost > 0 means no set in the ranges was found
+    that meets both.
+
+    Returns
+    -------
+    best : dict
+        Parameters, cost, the hard-track peaks and the mode-count penalty at the best point.
+    """
+    from scipy.optimize import differential_evolution
+
+    freqs = np.arange(20.0, 300.0, 3.0)
+
+    def terms(z):
+        p = _unpack(z, "hard")
+        tr = track_from_vector(base, p)
+        if tr is None:
+            return 1e3, None, None
+        y = np.abs(DirectFRF(bogie, tr, FIG8_V0).receptance(freqs)[FIG8_OUTPUT])
+        pf, py = _peaks(freqs, y)
+        fm = float(pf[np.argmax(py)]) if len(pf) else float(freqs[np.argmax(y)])
+        loc = min((_dist(f, *FIG8_TARGETS["hard_local"]) for f in pf), default=50.0)
+        mc = mode_count_penalty(bogie, tr)
+        return _dist(fm, *FIG8_TARGETS["hard_main"]) / 5.0 + loc / 5.0 + mc, (fm, list(pf)), mc
+
+    def cb(xk, convergence=None):
+        if log is not None:
+            log(f"hard reachability: best {terms(xk)[0]:.4f}")
+
+    res = differential_evolution(lambda z: terms(z)[0], _bounds("hard"), maxiter=maxiter,
+                                 popsize=popsize, seed=seed, polish=False, init="sobol", callback=cb)
+    c, pk, mc = terms(res.x)
+    return {"params": _unpack(res.x, "hard"), "cost": float(c), "main_hz": pk[0],
+            "peaks_hz": [float(f) for f in pk[1]], "mode_count_penalty": float(mc),
+            "evaluations": int(res.nfev)}
