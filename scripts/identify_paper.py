@@ -167,6 +167,48 @@ def _jsonable(o):
     return o
 
 
+def hard_peaks_reachability(bogie, base, maxiter=10, popsize=6, seed=5, log=None):
+    """Evidence search: can the hard track give the paper's peaks while Sec. 4.1 holds?
+
+    Differential evolution over :data:`RANGES` (hard) of the hard-track terms of Fig. 8
+    only (largest peak 126 +/- 5 Hz, a local peak at 82.5 +/- 3.5 Hz, in 5 Hz units) plus
+    :func:`mode_count_penalty`.  A best cost > 0 means no set in the ranges was found
+    that meets both.
+
+    Returns
+    -------
+    best : dict
+        Parameters, cost, the hard-track peaks and the mode-count penalty at the best point.
+    """
+    from scipy.optimize import differential_evolution
+    import numpy as np
+
+    freqs = np.arange(20.0, 300.0, 3.0)
+
+    def terms(z):
+        p = ip._unpack(z, "hard")
+        tr = ip.track_from_vector(base, p)
+        if tr is None:
+            return 1e3, None, None
+        y = np.abs(ip.DirectFRF(bogie, tr, ip.FIG8_V0).receptance(freqs)[ip.FIG8_OUTPUT])
+        pf, py = ip._peaks(freqs, y)
+        fm = float(pf[np.argmax(py)]) if len(pf) else float(freqs[np.argmax(y)])
+        loc = min((ip._dist(f, *ip.FIG8_TARGETS["hard_local"]) for f in pf), default=50.0)
+        mc = ip.mode_count_penalty(bogie, tr)
+        return ip._dist(fm, *ip.FIG8_TARGETS["hard_main"]) / 5.0 + loc / 5.0 + mc, (fm, list(pf)), mc
+
+    def cb(xk, convergence=None):
+        if log is not None:
+            log(f"hard reachability: best {terms(xk)[0]:.4f}")
+
+    res = differential_evolution(lambda z: terms(z)[0], ip._bounds("hard"), maxiter=maxiter,
+                                 popsize=popsize, seed=seed, polish=False, init="sobol", callback=cb)
+    c, pk, mc = terms(res.x)
+    return {"params": ip._unpack(res.x, "hard"), "cost": float(c), "main_hz": pk[0],
+            "peaks_hz": [float(f) for f in pk[1]], "mode_count_penalty": float(mc),
+            "evaluations": int(res.nfev)}
+
+
 def _yn(ok):
     return "yes" if ok else "**no**"
 
@@ -233,7 +275,14 @@ def main(argv=None):
     ap.add_argument("--params", help="JSON with {'params': ...}: skip the search, write these")
     ap.add_argument("--report", default=str(ROOT / "docs" / "identification-paper.json"))
     ap.add_argument("--tables", action="store_true", help="print the markdown tables of the report")
+    ap.add_argument("--evidence-hard", action="store_true",
+                    help="run the hard-track reachability search (peaks of Fig. 8 with Sec. 4.1)")
     a = ap.parse_args(argv)
+    if a.evidence_hard:
+        r = hard_peaks_reachability(presets.bogie("25ANa"), presets.track("hard_reference"),
+                                    log=lambda m: print(m, flush=True))
+        print(json.dumps(r, indent=1))
+        return 0
     if a.tables:
         for t in tables(json.loads(Path(a.report).read_text())):
             print(t + "\n")

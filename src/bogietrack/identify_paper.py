@@ -1,31 +1,15 @@
 """Identification of the unpublished track parameters against the paper's forced response.
 
-The paper publishes neither its track cushion parameters nor the ordinate of
-Fig. 8; it does publish statements about the FRF of Fig. 8 (peak frequencies,
-their ordering, which track is above which in which band) and the amplitudes of
-the simulations of Figs. 9, 10 and the very hard case.  This module identifies
-the vertical cushions (masses, stiffness and damping over and between the
-sleepers, the vertical coupling ``k_cy``) jointly against
-
-* the static track stiffness of Sec. 2 (by construction: ``k1`` follows from
-  the other stiffnesses and the paper's static stiffness, 1 % is kept exactly),
-* the three resonances per position with the pinned-pinned one at
-  900-1200 Hz (by construction: ``k3`` follows from ``m3`` and the
-  pinned-pinned frequency, which is a search parameter in that range),
-* the Fig. 8 statements (:data:`FIG8_TARGETS`, :func:`fig8_checks`),
-
-with every parameter inside a documented physical range (:data:`RANGES`,
-sources in docs/model.md, "Track identified to the paper").  The cheap
-objective is the FRF of the bogie on the mean track computed directly from the
-exact dynamic stiffness of the bending assembly and the torsion assembly
-(:class:`DirectFRF`, 0.3-0.5 s per track instead of 4-6 s for the modal
-model); the result is confirmed with :class:`bogietrack.modal.ModalModel` and
-with time simulations (:func:`simulation_checks`).
-
-Command: ``python scripts/identify_paper.py`` (writes the presets and
-docs/identification-paper.json); the slow test
-``tests/test_identify_paper.py::test_identification_reproduces_presets`` reruns
-the deterministic search and compares with the shipped presets.
+The vertical cushions (masses, stiffness and damping over and between the sleepers) and
+``k_cy`` are searched jointly against the Fig. 8 statements (:data:`FIG8_TARGETS`), the Q
+amplitudes of Sec. 4.3 and, on the hard track, the Sec. 4.1 mode counts, inside documented
+ranges (:data:`RANGES`, docs/model.md).  The static stiffness holds by construction (``k1``
+follows from it), so does the pinned-pinned frequency (``k3`` from ``m3`` and ``f_pp``).  The
+cheap objectives are the FRF from the exact dynamic stiffness (:class:`DirectFRF`, no modes)
+and a linear Q estimate (:func:`q_estimate`); :class:`bogietrack.modal.ModalModel` and the
+simulations (:func:`simulation_checks`) confirm them.  Command: ``python
+scripts/identify_paper.py``; slow test ``tests/test_identify_paper.py::
+test_identification_reproduces_presets``.
 """
 
 from __future__ import annotations
@@ -43,8 +27,8 @@ from .params import Bogie, Track
 from .track import TrackModel
 
 __all__ = ["DirectFRF", "RANGES", "FIG8_TARGETS", "FIG8_V0", "vertical_cushions",
-           "track_from_vector", "fig8_curves", "fig8_checks", "fig8_penalty", "identify_fig8",
-           "IDENTIFIED_TAG"]
+           "track_from_vector", "identify_fig8", "identify", "q_estimate", "modes_checks",
+           "exact_pinned_pinned", "simulation_checks", "IDENTIFIED_TAG"]
 
 IDENTIFIED_TAG = ("[ID] python scripts/identify_paper.py (src/bogietrack/identify_paper.py), "
                   "fitted to the paper's Fig. 8 statements and Figs. 9-10 amplitudes")
@@ -79,28 +63,17 @@ FIG8_TARGETS = {
     "no_peak_above": 250.0,
 }
 
-#: Documented physical ranges of the mean vertical cushion (per cushion, i.e. one
-#: wheelset's track: ``m1, k1, d1`` both rails together, ``m2, m3, k2, d2, d3``
-#: per rail).  ``N_eff = 3`` rail seats share a wheel load (pi/(beta l_s) =
-#: 2.9-4.5 with the Winkler beta of parameters.md).  Values: (low, high) per
-#: track; reasons in docs/model.md.
+#: Documented ranges of the mean vertical cushion per track (``m1, k1, d1`` both rails,
+#: the others per rail; N_eff = 3 rail seats per wheel load); sources in docs/model.md.
 RANGES = {
-    # sleeper + participating ballast, both rails: 2 x (half sleeper) ... 2 x N_eff x (half sleeper + 550 kg)
     "m1": {"soft": (90.0, 3600.0), "hard": (290.0, 4200.0), "very_hard": (300.0, 4200.0)},
-    # rail at the support and at the contact, per rail: rail mass of 0.1 ... N_eff x l_s of 60E1 (+ fastening)
     "m2": {t: (6.0, 150.0) for t in ("soft", "hard", "very_hard")},
     "m3": {t: (6.0, 110.0) for t in ("soft", "hard", "very_hard")},
-    # pad per rail, N_eff seats in parallel of the pad range of parameters.md
     "k2": {"soft": (5e7, 4.5e8), "hard": (3e8, 3e9), "very_hard": (3e8, 3e9)},
-    # pinned-pinned frequency (Hz) of the cushion: Sec. 2 / Knothe & Grassie 800-1100 Hz, issue: 900-1200 Hz
     "f_pp": {t: (900.0, 1200.0) for t in ("soft", "hard", "very_hard")},
-    # ballast damping both rails: 2 x (30 kN s/m) ... 2 x N_eff x 60 kN s/m + rail wave radiation 2 x 1.1e5
     "d1": {t: (6e4, 5.8e5) for t in ("soft", "hard", "very_hard")},
-    # pad damping per rail: 15 kN s/m ... N_eff x 75 kN s/m
     "d2": {t: (1.5e4, 2.25e5) for t in ("soft", "hard", "very_hard")},
-    # rail between support and contact per rail: loss factor 0.01 at pinned-pinned ... radiation 1.1e5
     "d3": {t: (1.5e3, 1.1e5) for t in ("soft", "hard", "very_hard")},
-    # vertical coupling of the two cushions (two rails over 2b = 2.5 m): 2 x 3EI/(2b)^3 ... 2 x 48EI/(2b)^3
     "k_cy": {t: (2.4e6, 3.9e7) for t in ("soft", "hard", "very_hard")},
 }
 PARAMS = ("m1", "m2", "m3", "k2", "f_pp", "d1", "d2", "d3", "k_cy")
@@ -109,13 +82,9 @@ PARAMS = ("m1", "m2", "m3", "k2", "f_pp", "d1", "d2", "d3", "k_cy")
 class DirectFRF:
     """FRF of the bogie on the mean track from the exact dynamic stiffness (no modes).
 
-    The bending assembly of (3.4), (3.5) (exact member dynamic stiffness, spin
-    ``Omega = v0/r0``) and the torsion assemblies of both wheelsets, joined by the
-    linearised longitudinal creep ``F_11 (w' + r_0 theta')`` at each wheel, with
-    the discrete dampers and the mean track damping.  The Voigt damping of the
-    axle is left out (0.5 % at 100 Hz); against the modal FRF with the 2000 Hz
-    basis the relative receptance differs by < 6 % (search objective only; the
-    results are confirmed with :class:`bogietrack.modal.ModalModel`).
+    Bending assembly (3.4), (3.5) at ``Omega = v0/r0`` and both torsion assemblies, joined
+    by the linearised creep ``F_11 (w' + r_0 theta')``, discrete and mean track dampers; the
+    axle's Voigt damping is left out.  Against the modal FRF: peaks within 1 Hz, main height 2 %.
 
     Parameters
     ----------
@@ -256,7 +225,7 @@ class DirectFRF:
         return np.array(out)
 
     def receptance(self, freqs, wheel="ws1/wheel1"):
-        """Wheel, rail and relative receptance under the unit wheel-rail force pair.
+        """Wheel, rail and relative receptance (m/N, complex, shape (3, n)) under the force pair.
 
         Parameters
         ----------
@@ -264,27 +233,14 @@ class DirectFRF:
             Frequencies (Hz), > 0.
         wheel : str
             Excited wheel.
-
-        Returns
-        -------
-        ndarray (3, n), complex
-            Wheel, rail, relative (m/N).
         """
-        asm, nb, nt = self.asm, self.nb, self.nt
-        ws, lab = wheel.split("/")
-        iu, ir = asm.dof_index(f"{ws}/u@{lab}"), asm.dof_index(RAIL_UNDER[wheel])
+        iu = self.asm.dof_index("{}/u@{}".format(*wheel.split("/")))
+        ir = self.asm.dof_index(RAIL_UNDER[wheel])
         f = np.zeros(self.N)
         f[iu], f[ir] = 1.0, -1.0
         out = np.empty((3, len(freqs)), complex)
-        D = np.zeros((self.N, self.N), complex)
         for k, fk in enumerate(np.asarray(freqs, float)):
-            w = 2 * math.pi * fk
-            D[:] = 1j * w * self.C
-            D[:nb, :nb] += asm.dynamic_stiffness(w)
-            Dt = self.tas.dynamic_stiffness(w)
-            D[nb:nb + nt, nb:nb + nt] += Dt
-            D[nb + nt:, nb + nt:] += Dt
-            x = np.linalg.solve(D, f)
+            x = self._solve(2 * math.pi * fk, f)
             out[:, k] = x[iu], x[ir], x[iu] - x[ir]
         return out
 
@@ -306,6 +262,11 @@ def exact_pinned_pinned(ks, p):
     mode); with light rail masses over the support body 2 moves against body 3 and
     the cushion's third frequency lies above ``f_pp``.  This final step solves
     ``k3`` for the exact third frequency (``k1`` again from the static stiffness).
+
+    Parameters
+    ----------
+    ks, p : float, dict
+        Static stiffness (N/m) and search parameters.
 
     Returns
     -------
@@ -342,7 +303,7 @@ def pinned_pinned_in_range(track, band=(900.0, 1200.0)):
     return True
 
 
-def vertical_cushions(ks, p, contrast=0.0, mass_contrast=0.0):
+def vertical_cushions(ks, p, contrast=0.0):
     """Over-sleeper and between-sleepers vertical cushions from the search parameters.
 
     Parameters
@@ -354,9 +315,6 @@ def vertical_cushions(ks, p, contrast=0.0, mass_contrast=0.0):
     contrast : float
         Stiffness contrast ``c``: ``k_s = k (1 + c)``, ``k_b = k (1 - c)`` for
         ``k1, k2, k3``, so that the mean (2.2) cushion is unchanged.
-    mass_contrast : float
-        The same for the rail masses ``m2, m3`` (the rail over the sleeper
-        carries the fastening), ``m_s = m (1 + c_m)``, ``m_b = m (1 - c_m)``.
 
     Returns
     -------
@@ -373,17 +331,26 @@ def vertical_cushions(ks, p, contrast=0.0, mass_contrast=0.0):
     over, between = dict(mean), dict(mean)
     for k in ("k1", "k2", "k3"):
         over[k], between[k] = mean[k] * (1 + contrast), mean[k] * (1 - contrast)
-    for k in ("m2", "m3"):
-        over[k], between[k] = mean[k] * (1 + mass_contrast), mean[k] * (1 - mass_contrast)
     return over, between
 
 
-def track_from_vector(base: Track, p, contrast=0.0, mass_contrast=0.0):
+def track_from_vector(base: Track, p, contrast=0.0):
     """A copy of ``base`` with the vertical cushions and ``k_cy`` of the search parameters.
 
-    Returns ``None`` when ``p`` is not admissible (see :func:`vertical_cushions`).
+    Parameters
+    ----------
+    base : Track
+    p : dict
+        Search parameters (:data:`PARAMS`, optionally ``k3``).
+    contrast : float
+        Over/between stiffness contrast (:func:`vertical_cushions`).
+
+    Returns
+    -------
+    Track or None
+        ``None`` when ``p`` is not admissible.
     """
-    vc = vertical_cushions(base.nominal_static_stiffness, p, contrast, mass_contrast)
+    vc = vertical_cushions(base.nominal_static_stiffness, p, contrast)
     if vc is None:
         return None
     c = base.cushion
@@ -560,7 +527,7 @@ def identify_fig8(bogie, tracks, names=("hard", "very_hard", "soft"), sweeps=2, 
     names : sequence of str
         Order of the blocks.
     sweeps, maxiter, popsize, seed : int
-        Search effort.
+        Search effort; ``freqs``, ``v0``: FRF grid and speed; ``log``: progress callable.
     starts : dict, optional
         ``{name: parameter dict}`` to seed the population.
     log : callable, optional
@@ -696,8 +663,11 @@ def q_estimate(bogie, track, v0):
 
     Sum of the sleeper-passing line (:meth:`DirectFRF.sleeper_line`) and the
     unbalance line (:meth:`DirectFRF.unbalance_line`): the half peak-to-peak of
-    two incommensurate lines is the sum of their amplitudes.  Against the
-    nonlinear simulation: within 0.01-0.04 (docs/model.md).
+    two incommensurate lines is the sum of their amplitudes (docs/model.md).
+
+    Parameters
+    ----------
+    bogie, track, v0 : Bogie, Track, float
 
     Returns
     -------
@@ -851,6 +821,10 @@ def identify(bogie, tracks, starts, names=("hard", "very_hard", "soft"), sweeps=
 def modes_checks(bogie, track, Omega=120.8):
     """The Sec. 4.1 statements on the hard track: f1-f12 by character, mode counts.
 
+    Parameters
+    ----------
+    bogie, track, Omega : Bogie, Track, float (rad/s)
+
     Returns
     -------
     dict
@@ -873,43 +847,3 @@ def modes_checks(bogie, track, Omega=120.8):
     return {"residuals_percent": res, "max_abs_residual_percent": max(ok) if len(ok) == 12 else None,
             "n_bending_0_250": nb, "n_torsion_0_1300": nt}
 
-
-def hard_peaks_reachability(bogie, base, maxiter=10, popsize=6, seed=5, log=None):
-    """Evidence search: can the hard track give the paper's peaks while Sec. 4.1 holds?
-
-    Differential evolution over :data:`RANGES` (hard) of the hard-track terms of Fig. 8
-    only (largest peak 126 +/- 5 Hz, a local peak at 82.5 +/- 3.5 Hz, in 5 Hz units) plus
-    :func:`mode_count_penalty`.  A best cost > 0 means no set in the ranges was found
-    that meets both.
-
-    Returns
-    -------
-    best : dict
-        Parameters, cost, the hard-track peaks and the mode-count penalty at the best point.
-    """
-    from scipy.optimize import differential_evolution
-
-    freqs = np.arange(20.0, 300.0, 3.0)
-
-    def terms(z):
-        p = _unpack(z, "hard")
-        tr = track_from_vector(base, p)
-        if tr is None:
-            return 1e3, None, None
-        y = np.abs(DirectFRF(bogie, tr, FIG8_V0).receptance(freqs)[FIG8_OUTPUT])
-        pf, py = _peaks(freqs, y)
-        fm = float(pf[np.argmax(py)]) if len(pf) else float(freqs[np.argmax(y)])
-        loc = min((_dist(f, *FIG8_TARGETS["hard_local"]) for f in pf), default=50.0)
-        mc = mode_count_penalty(bogie, tr)
-        return _dist(fm, *FIG8_TARGETS["hard_main"]) / 5.0 + loc / 5.0 + mc, (fm, list(pf)), mc
-
-    def cb(xk, convergence=None):
-        if log is not None:
-            log(f"hard reachability: best {terms(xk)[0]:.4f}")
-
-    res = differential_evolution(lambda z: terms(z)[0], _bounds("hard"), maxiter=maxiter,
-                                 popsize=popsize, seed=seed, polish=False, init="sobol", callback=cb)
-    c, pk, mc = terms(res.x)
-    return {"params": _unpack(res.x, "hard"), "cost": float(c), "main_hz": pk[0],
-            "peaks_hz": [float(f) for f in pk[1]], "mode_count_penalty": float(mc),
-            "evaluations": int(res.nfev)}
