@@ -145,9 +145,9 @@ def test_parametric_excitation_at_sleeper_frequency():
     v0 = 75.6
     mm = ModalModel(BOGIE, HARD, v0=v0, f_max=600.0)
     sim = Simulation(mm, hertz="nonlinear", creep="nonlinear", parametric=True, unbalance=False)
-    res = sim.run(0.4, n_out=4001)
+    res = sim.run(0.6, n_out=6001)  # issue 10: the paper-identified hard track rings longer
     T = HARD.sleeper_spacing / v0
-    m = res.t > 0.3
+    m = res.t > 0.5
     t = res.t[m]
     q = res.Q[1, m]
     q_shift = np.interp(t - T, res.t, res.Q[1])
