@@ -13,8 +13,10 @@ and from the last the contact force per unit roughness amplitude,
 ``|Q/r| = k_C |1 - k_C alpha_rel|`` (a roughness ``r`` acts as the force pair
 ``k_C r``; docs/model.md).  The modal sum is completed by the static residual of
 the modes above the basis (mode-acceleration correction) unless
-``residual=False``.  ``formula="paper"`` also returns (3.17) as printed,
-``h_j = sum_i V_ij |R_i|`` (modal amplitudes without their phases).
+``residual=False``.  ``formula="paper"`` also returns (3.17) with the modal values taken by
+magnitude, ``h_j = sum_i |V_ij| |R_i|`` (modal amplitudes without their
+phases; non-negative, an upper bound of the complex receptance of the
+same modal series).
 """
 
 from __future__ import annotations
@@ -48,7 +50,8 @@ def frf(model, freqs=None, wheel=FRF_WHEEL, residual=True, formula="complex"):
     residual : bool
         Add the static residual of the truncated bending modes (recommended).
     formula : str
-        ``"complex"``; ``"paper"`` also evaluates (3.17) as printed.
+        ``"complex"``; ``"paper"`` also evaluates (3.17),
+        ``sum_i |V_ij| |R_i|``.
 
     Returns
     -------
@@ -76,7 +79,7 @@ def frf(model, freqs=None, wheel=FRF_WHEEL, residual=True, formula="complex"):
     paper = None
     if formula == "paper":
         e_in = model.combination(pair, "force")
-        e_out = model.combination(pair, "response")
+        e_out = np.abs(model.combination(pair, "response"))
         paper = np.empty(f.size)
         for k, fk in enumerate(f):
             R = np.linalg.solve(model.dynamic_matrix(2 * math.pi * fk), e_in)

@@ -31,7 +31,8 @@ class FRFResult(Result):
     contact_force_per_roughness : numpy.ndarray
         ``|Q/r|`` (N/m).
     paper_sum : numpy.ndarray or None
-        (3.17) as printed for the relative displacement, when requested.
+        (3.17) for the relative displacement, ``sum_i |V_i| |R_i|`` (>= 0),
+        when requested.
     peaks_hz : dict
         Resonance peaks of ``|alpha|`` per output, ascending (prominence >= 5 %
         of the maximum).
