@@ -333,8 +333,9 @@ PREVIOUS_HARD = {
 
 
 @pytest.mark.parametrize("Om", [0.0, OMEGA])
-def test_roots_equal_previous_search(bogie, hard, Om):
-    modes = hard[1] if Om == OMEGA else BogieModel(bogie, presets.track("hard")).bending(250.0, Omega=Om)
+def test_roots_equal_previous_search(bogie, Om):
+    # the roots were recorded on the track then shipped as "hard", now "hard_reference"
+    modes = BogieModel(bogie, presets.track("hard_reference")).bending(250.0, Omega=Om)
     f = np.array([m.f_hz for m in modes])
     ref = np.array(PREVIOUS_HARD[Om])
     assert f.shape == ref.shape

@@ -319,7 +319,8 @@ def test_identify_track_checks_everything_before_writing(capsys, in_tmp, monkeyp
     assert calls == ["soft", "hard"] and list((in_tmp / "out").iterdir()) == []
     code, out, err = cli(capsys, "identify-track", "soft", "--out", "out", "--json")
     assert code == 0, err
-    assert bt.presets.track(in_tmp / "out" / "track-soft.toml") == good
+    written = bt.presets.track(in_tmp / "out" / "track-soft_reference.toml")   # the reference-model set
+    assert written == dataclasses.replace(good, name="soft_reference")
 
 
 def test_contact_fault_classes():

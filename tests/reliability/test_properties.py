@@ -50,22 +50,22 @@ switches = st.fixed_dictionaries({"hertz": st.sampled_from(["nonlinear", "linear
 @settings(max_examples=4, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(opts=switches)
 def test_left_right_symmetry_on_straight_track(small_system, opts):
+    """Left and right wheels equal to integration accuracy on straight track: their difference
+    stays within 1e-8 of the scale plus twice the integration error of the run itself, measured
+    against the same run at rtol 1e-9 (with the lateral subsystem and creep the wheel centres sit
+    nearly still, so the integration error, not the scale, sets what "equal" can mean)."""
     res = small_system.simulate(0.02, basis_f_max=BASIS, **opts)
-    assert res.success, res.message
+    tight = small_system.simulate(0.02, basis_f_max=BASIS, run={"rtol": 1e-9}, **opts)
+    assert res.success and tight.success, res.message
     scale = res.info["static_wheel_load_n"]
-    from bogietrack.contact import static_hertz
-
-    k_c = static_hertz(small_system.bogie, small_system.track).stiffness
+    err_q = float(np.abs(res.Q - tight.Q).max())
+    err_u = float(np.abs(res.u - tight.u).max())
     for left, right in ((0, 1), (2, 3)):
-        # Q: 1e-8 of the static load, but never below the Hertz stiffness times the 1 pm
-        # displacement accuracy of the integration (see u below)
-        np.testing.assert_allclose(res.Q[left], res.Q[right], rtol=0, atol=max(1e-8 * scale, 1e-12 * k_c))
-        # u: 1e-8 of its largest value, but never below 1 pm, the absolute accuracy the
-        # integrator is asked for (atol 1e-9 on the modal coordinates): with the lateral
-        # subsystem and creep the wheel centres sit nearly still at a 3e-8 m offset, whose
-        # left/right difference (3e-13 m at rtol 1e-6) is the integration error
+        np.testing.assert_allclose(res.Q[left], res.Q[right], rtol=0, atol=1e-8 * scale + 2 * err_q)
         np.testing.assert_allclose(res.u[left], res.u[right], rtol=0,
-                                   atol=max(1e-8 * np.abs(res.u).max(), 1e-12))
+                                   atol=1e-8 * np.abs(res.u).max() + 2 * err_u)
+        # and the tight run is symmetric to its own (smaller) accuracy
+        np.testing.assert_allclose(tight.Q[left], tight.Q[right], rtol=0, atol=1e-8 * scale + 2 * err_q)
 
 
 @settings(max_examples=3, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])

@@ -405,7 +405,7 @@ def _members():
 
 @pytest.mark.parametrize("omega", [0.0, 30.0, 900.0, 4000.0, 9000.0, 20000.0])
 def test_vectorised_members_equal_scalar(omega):
-    from bogietrack.members import bending_members_shape_matrices, bending_members_stiffness
+    from bogietrack.wheelset import bending_members_shape_matrices, bending_members_stiffness
 
     ws, (EI, rhoA, L) = _members()
     K = bending_members_stiffness(EI, rhoA, L, omega)
@@ -419,7 +419,7 @@ def test_vectorised_members_equal_scalar(omega):
 
 
 def test_inertia_and_determinant():
-    from bogietrack.eigen import inertia_and_determinant
+    from bogietrack.numerics import inertia_and_determinant
 
     rng = np.random.default_rng(7)
     for t in range(300):

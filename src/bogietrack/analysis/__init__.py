@@ -5,9 +5,9 @@ time simulation of (3.13) (Sec. 4.2).
 
 from ._receptance import track_result, DEFAULT_FREQS
 from ._natural_modes import modes_result
-from ._modal_equations import ModalModel, creep_damping_coefficient, discrete_damping
+from ._modal_equations import ModalModel, creep_damping_coefficient, discrete_damping, RAIL_UNDER
 from ._frf import frf
 from ._simulation import Simulation
 from ._excitation import ISO3095_LIMIT_DB, Corrugation, WheelPolygon, RandomRoughness, RoughnessInput, roughness_input, third_octave_psd
 
-__all__ = ['track_result', 'DEFAULT_FREQS', 'modes_result', 'ModalModel', 'creep_damping_coefficient', 'discrete_damping', 'frf', 'Simulation', 'ISO3095_LIMIT_DB', 'Corrugation', 'WheelPolygon', 'RandomRoughness', 'RoughnessInput', 'roughness_input', 'third_octave_psd']
+__all__ = ['track_result', 'DEFAULT_FREQS', 'modes_result', 'ModalModel', 'creep_damping_coefficient', 'discrete_damping', 'RAIL_UNDER', 'frf', 'Simulation', 'ISO3095_LIMIT_DB', 'Corrugation', 'WheelPolygon', 'RandomRoughness', 'RoughnessInput', 'roughness_input', 'third_octave_psd']

@@ -51,7 +51,7 @@ from .._validation import check_freqs
 from ..defaults import V0, WHEEL_RINGS
 from ..track import DOF_NAMES, TrackModel
 
-__all__ = ["ModalModel", "creep_damping_coefficient", "discrete_damping"]
+__all__ = ["ModalModel", "creep_damping_coefficient", "discrete_damping", "RAIL_UNDER"]
 
 #: Wheel rings of the four wheels, in the order of :data:`bogietrack.defaults.WHEELS`.
 WHEELS = tuple(WHEEL_RINGS.values())
