@@ -54,7 +54,7 @@ import numpy as np
 import scipy.integrate
 from scipy.linalg.lapack import dposv as _dposv
 
-from ..contact import WheelRailContact
+from ..contact import WheelRailContact, fillet_nodes
 from .._validation import ParameterError, check_number
 from ._modal_equations import RAIL_UNDER, WHEELS, ModalModel
 from ..track import DOF_NAMES
@@ -166,6 +166,7 @@ class Simulation:
         self._setup_unbalance()
         self._setup_outputs()
         self._stack()
+        self._kernel = None
         self._static = None
         self.car_body_lateral_position = 0.0
         if self.lateral and self.lateral_force != 0.0:
@@ -348,13 +349,13 @@ class Simulation:
         xi, eta, phi, u : ndarray (4,)
             Creepages of Sec. 3 and the fillet coordinate ``u = Delta y_p - Delta y_0p``.
         """
-        xi = self.xi_curve.copy() if s_v is None else s_v[:4] / self.v0 + self.xi_curve
+        xi = self.xi_curve.copy() if s_v is None else s_v[..., :4] / self.v0 + self.xi_curve
         if not self.lateral:
             return xi, self._z4, self._z4, np.ones(4)
-        dyg = s_r[4:8]
-        eta = np.zeros(4) if s_v is None else s_v[4:8] / self.v0
+        dyg = s_r[..., 4:8]
+        eta = np.zeros(4) if s_v is None else s_v[..., 4:8] / self.v0
         if self.kinematic_coupling:
-            eta = eta + s_r[8:12] + self.eta_curve
+            eta = eta + s_r[..., 8:12] + self.eta_curve
             xi = xi - self.zeta * self.cone * dyg / self.r0
         u = -self.zeta * dyg - self.dy0_p
         return xi, eta, self._spin(u), u
@@ -483,6 +484,7 @@ class Simulation:
         d1 = [(A1[k] - A0[k])[ix] for k in range(3)]
         d2 = [(A2[k] - A0[k])[ix] for k in range(3)]
         self._tm = tm
+        self._track_rows, self._track_d = B, (d1, d2)
         self.dM = [B.T @ d[0] @ B for d in (d1, d2)]
         self.dD = [B.T @ d[1] @ B for d in (d1, d2)]
         self.dK = [B.T @ d[2] @ B for d in (d1, d2)]
@@ -569,8 +571,10 @@ class Simulation:
         ----------
         t : float
             Time (s).
-        r, rd : ndarray (N,)
-            Modal displacements and velocities.
+        r, rd : ndarray (N,) or (N, n)
+            Modal displacements and velocities; with ``n`` columns (``t`` then an
+            array of ``n`` times) every quantity is evaluated at once and has the
+            shape (4, n).
 
         Returns
         -------
@@ -584,12 +588,28 @@ class Simulation:
             (resultant, ``|F_lin| / (3 mu Q)``) and its parts ``slip_x, slip_y,
             slip_spin``.
         """
-        sr = self._Sr @ r
-        sv = self._Sv @ rd
-        dlt = sr[:4]
-        Q = self._normal_force(t, dlt)
+        batch = np.ndim(r) == 2
+        if batch:                            # rows: times, columns: wheels
+            sr, sv = (self._Sr @ r).T, (self._Sv @ rd).T
+            dlt = sr[:, :4]
+            if self.roughness is not None:
+                dlt = dlt + np.array([np.asarray(self.roughness(tk), dtype=float)
+                                      for tk in np.ravel(t)])
+            Q = self._hertz_law(dlt)
+        else:
+            sr = self._Sr @ r
+            sv = self._Sv @ rd
+            dlt = sr[:4]
+            Q = self._normal_force(t, dlt)
         xi, eta, phi, u = self._kinematics(sr, sv)
-        Fx, Fy, Mz = self._tangential(Q, xi, eta, phi)
+        if batch:                            # the creep law on a flat list of contacts
+            shp = Q.shape
+            flat = [np.ascontiguousarray(np.broadcast_to(a, shp)).ravel() for a in (Q, xi, eta, phi)]
+            Fx, Fy, Mz = (np.reshape(a, shp) if np.size(a) == Q.size else a
+                          for a in self._tangential(*flat))
+            phi = np.broadcast_to(phi, shp)
+        else:
+            Fx, Fy, Mz = self._tangential(Q, xi, eta, phi)
         if self.creep == "linear":
             Fx = -self.lin_creep[0] * xi
         Ffl, on = self._flange(Q, u) if self.lateral else (self._z4, np.zeros(4, dtype=bool))
@@ -601,12 +621,16 @@ class Simulation:
         ls = c.ks * qq * phi
         den = np.where(qq > 0, 3.0 * c.mu * np.maximum(qq, 1e-300), np.inf)
         slip = np.hypot(lx, ly + ls) / den
-        return {"Q": Q, "delta": dlt, "xi": xi, "eta": eta, "phi": phi, "Fx": np.asarray(Fx),
-                "Fy": np.asarray(Fy) + 0.0 * Q, "Mz": np.asarray(Mz) + 0.0 * Q, "F_flange": Ffl,
-                "flange": on, "dy": sr[4:8] if self.lateral else np.zeros(4),
-                "y_wheel": self.Ey6 @ r, "y_rail": (self.Ey3 + self.s0 * self.Ey4) @ r,
-                "slip": slip, "slip_x": np.abs(lx) / den, "slip_y": np.abs(ly) / den,
-                "slip_spin": np.abs(ls) / den}
+        out = {"Q": Q, "delta": sr[..., :4], "xi": xi, "eta": eta, "phi": phi, "Fx": np.asarray(Fx),
+               "Fy": np.asarray(Fy) + 0.0 * Q, "Mz": np.asarray(Mz) + 0.0 * Q, "F_flange": Ffl,
+               "flange": on, "dy": sr[..., 4:8] if self.lateral else np.zeros(4),
+               "slip": slip, "slip_x": np.abs(lx) / den, "slip_y": np.abs(ly) / den,
+               "slip_spin": np.abs(ls) / den}
+        if batch:
+            out = {k: np.broadcast_to(v, Q.shape).T.copy() for k, v in out.items()}
+        out["y_wheel"] = self.Ey6 @ r
+        out["y_rail"] = (self.Ey3 + self.s0 * self.Ey4) @ r
+        return out
 
     def _normal_force(self, t, dlt):
         """Wheel-rail normal forces for the relative displacements ``dlt`` (4,) at time t."""
@@ -698,6 +722,102 @@ class Simulation:
             return self._nonfinite(t, y)
         return np.concatenate([rd, acc])
 
+    def _kernel_data(self):
+        """The packed model for the compiled right-hand side, or None if not applicable.
+
+        Applies to the nonlinear strip creep law (friction > 0), Hertz either way,
+        with or without the lateral subsystem, the parametric track, the static
+        unbalances and the kinematic coupling; not to user forces, dynamic
+        unbalances or the linear and no-creep variants (those use :meth:`rhs`).
+        """
+        if self._kernel is not None:
+            return self._kernel or None
+        self._kernel = False
+        from ._rhs_kernel import rhs_kernels
+
+        c = self.contact
+        if (self.creep != "nonlinear" or c.method != "strip" or not c.mu > 0.0
+                or self.force is not None or (self.unbalance and self.dynamic_unbalances)
+                or rhs_kernels() is None):
+            return None
+        N = self.N
+        unb = bool(self.unbalance and self._unb)
+        nu = len(self._unb) if unb else 0
+        B, (d1, d2) = self._track_rows, self._track_d
+        rows, Lw, nt1 = [], [], 0
+        if self.parametric:
+            for k, d in enumerate((d1, d2)):
+                lam, V = np.linalg.eigh(0.5 * (d[0] + d[0].T))
+                keep = np.abs(lam) > 1e-12 * np.max(np.abs(lam))
+                rows.append(V[:, keep].T @ B)
+                Lw.append(lam[keep])
+                if k == 0:
+                    nt1 = int(keep.sum())
+        if unb:
+            rows += [self.U_u, self.U_w, self.U_t]
+        Wc = np.ascontiguousarray(np.vstack(rows) if rows else np.zeros((0, N)))
+        Lw = np.concatenate(Lw) if Lw else np.zeros(0)
+        dDK = np.array([d1[1], d2[1], d1[2], d2[2]])
+        from ._rhs_kernel import pack
+
+        rows = np.array(c.strip_arguments[0], dtype=float)
+        if rows.shape != (4, 5):
+            return None
+        gx, gw = fillet_nodes()
+        P = pack((N, int(self.lateral), int(self.hertz == "nonlinear"), int(self.kinematic_coupling),
+                  int(self.parametric), int(unb), nu, self._ir, self._iv, self._iu, nt1),
+                 (self.Q0, self.k_c, self.delta0, c.approach_coefficient, self.v0, self.r0, self.cone,
+                  self.a_p, self.b_p, self.dy0_p, self.Omega, self._px, self._ph1, self._ph2)
+                 + tuple(c.strip_arguments[1:]),
+                 (self._Sr, self._Sv, self.xi_curve, self.eta_curve, self.zeta, self.f_const,
+                  self.Kd, self.C_nc, self._G, B, dDK, np.array(self.fK), Wc, Wc @ Wc.T, Lw,
+                  self.U_me if unb else np.zeros(0), self.U_ph if unb else np.zeros(0), gx, gw,
+                  rows))
+        self._f_const_at = slice(P[0][11 + 4 * 5], P[0][11 + 4 * 5] + N)
+        self._kernel = P
+        return P
+
+    def rhs_compiled(self, t, y):
+        """:meth:`rhs` by the compiled kernel of the extra ``bogietrack[fast]`` (numba).
+
+        The same formulas as the numpy reference :meth:`rhs` (which it matches to
+        rounding), with the low-rank structure of the time-varying mass used
+        instead of a dense solve (docs/performance.md).
+
+        Parameters
+        ----------
+        t : float
+        y : ndarray (2N,)
+
+        Returns
+        -------
+        ndarray (2N,)
+
+        Raises
+        ------
+        ParameterError
+            If numba is not installed or the configuration is not covered (user
+            forces, dynamic unbalances, linear or no creep, other creep laws).
+        """
+        P = self._kernel_data()
+        if P is None:
+            raise ParameterError("kernel", "compiled", "numba installed and a configuration it "
+                                 "covers (nonlinear strip creep, no user force, no dynamic unbalance)")
+        from ._rhs_kernel import rhs_kernels
+
+        rhs = rhs_kernels()[0]
+        P = self._kernel_refresh(P)
+        h = self._z4 if self.roughness is None else np.asarray(self.roughness(t), dtype=float)
+        out = np.empty(2 * self.N)
+        if not rhs(float(t), np.ascontiguousarray(y, dtype=float), h, P, out):
+            return self._nonfinite(t, y)
+        return out
+
+    def _kernel_refresh(self, P):
+        """``f_const`` changes with the car-body position (static state): keep P current."""
+        P[2][self._f_const_at] = self.f_const
+        return P
+
     def _dynamic_unbalance(self, t, r, rd):
         """Generalized force of the dynamic unbalances, leading term of (3.2)_7.
 
@@ -716,6 +836,10 @@ class Simulation:
         return (w2 * (self.D_yz * c - self.D_xy * s)) @ self.D_phi \
             - (w2 * (self.D_yz * s + self.D_xy * c)) @ self.D_psi
 
+    def _report_nonfinite(self, t):
+        if self._nonfinite_t is None:
+            self._nonfinite_t = float(t)
+
     def _nonfinite(self, t, y):
         if self._nonfinite_t is None:
             self._nonfinite_t = float(t)
@@ -723,7 +847,7 @@ class Simulation:
 
     # ------------------------------------------------------------------ run
     def run(self, t_end, *, t_start=0.0, y0=None, n_out=None, method="RK45", rtol=1e-6,
-            atol=None, max_step=None):
+            atol=None, max_step=None, kernel="auto"):
         """Integrate (3.13) with :func:`scipy.integrate.solve_ivp`.
 
         Parameters
@@ -744,6 +868,12 @@ class Simulation:
             Tolerances (``atol`` default ``1e-9 rtol`` scaled per coordinate).
         max_step : float, optional
             Largest step (s).
+        kernel : {"auto", "compiled", "numpy"}
+            Right-hand side: the compiled kernel of the extra ``bogietrack[fast]``
+            (:meth:`rhs_compiled`; with ``method="RK45"`` the steps of scipy's RK45
+            run compiled as well) where it applies, else the numpy reference
+            :meth:`rhs` (``"auto"``, default); ``"numpy"`` forces the reference,
+            ``"compiled"`` raises if the kernel does not apply.
 
         Returns
         -------
@@ -769,7 +899,17 @@ class Simulation:
         self._nonfinite_t = None
         kw = {} if max_step is None else {"max_step": check_number("max_step", max_step, low=0.0,
                                                                    low_open=True)}
-        sol = scipy.integrate.solve_ivp(self.rhs, (t_start, t_end), y0, method=method, t_eval=t_eval,
+        fun, meth = self.rhs, method
+        if kernel not in ("auto", "compiled", "numpy"):
+            raise ParameterError("kernel", kernel, "one of auto, compiled, numpy")
+        if kernel != "numpy" and (kernel == "compiled" or self._kernel_data() is not None):
+            fun = self.rhs_compiled
+            if method == "RK45" and self.roughness is None:
+                from ._rhs_kernel import compiled_rk45
+
+                meth = compiled_rk45(self._kernel_refresh(self._kernel_data()), np.zeros(4),
+                                     self._report_nonfinite)
+        sol = scipy.integrate.solve_ivp(fun, (t_start, t_end), y0, method=meth, t_eval=t_eval,
                                         rtol=rtol, atol=atol, events=finite, **kw)
         ok = sol.status == 0
         if sol.status == 1:

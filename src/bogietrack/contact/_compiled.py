@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import os
 
-__all__ = ["strip_kernel"]
+__all__ = ["strip_kernel", "strip_contact_kernel"]
 
 _KERNEL = {}
 
@@ -43,6 +43,7 @@ def _make():
 
     z = np.zeros(1)
     strip_forces(z, z, z, z, ((0.0,) * 5,) * 4, (0.0,) * 6, np.zeros((4, 1)))
+    _KERNEL["contact"] = contact
     return strip_forces
 
 
@@ -73,3 +74,19 @@ def strip_kernel():
         except ImportError:
             _KERNEL["k"] = None
     return _KERNEL["k"]
+
+
+def strip_contact_kernel():
+    """The compiled one-contact strip law (``strip_contact`` of the float path), or ``None``.
+
+    For compiled callers (the right-hand side kernel of the time simulation):
+    ``contact(q, xi, eta, phi, rows, lx, ly, ls, mu, ks, km) -> (Fx, Fy, Mz, sigma)``
+    with the arguments of :attr:`bogietrack.contact.WheelRailContact.strip_arguments`.
+
+    Returns
+    -------
+    numba dispatcher or None
+    """
+    if strip_kernel() is None:
+        return None
+    return _KERNEL["contact"]

@@ -13,7 +13,7 @@ from ._creep import as_float_array, scalar_or_array
 from .._validation import ParameterError, check_number
 
 __all__ = ["flange_slope", "lateral_contact_stiffness", "contact_angle", "fillet_integral",
-           "flange_force", "klingel_wavelength"]
+           "flange_force", "klingel_wavelength", "fillet_nodes"]
 
 # Gauss-Legendre rule for the integral of (2.3) over the fillet
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(24)
@@ -137,6 +137,17 @@ def fillet_integral(u, cone_angle, a_p, b_p):
     s = x / np.sqrt(1.0 + x * x)
     out = half * (s @ _GL_W)
     return out + np.maximum(pole - u, 0.0)
+
+
+def fillet_nodes():
+    """Nodes and weights on [-1, 1] of the Gauss-Legendre rule of :func:`fillet_integral`.
+
+    Returns
+    -------
+    x, w : ndarray
+        Copies (for compiled callers that evaluate the same rule).
+    """
+    return _GL_X.copy(), _GL_W.copy()
 
 
 def flange_force(normal_stiffness, dy, dy0, cone_angle, a_p, b_p):

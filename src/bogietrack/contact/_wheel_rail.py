@@ -226,6 +226,12 @@ class WheelRailContact:
         self._k = tuple(np.array(v) for v in (lx, ly, ls, self.mu, self.ks, self.km, 1.0,
                                                1e-100, 1e-300))
 
+    @property
+    def strip_arguments(self):
+        """``(rows, lx, ly, ls, mu, ks, km)``: the constants of the strip law after the
+        creepages, for :func:`bogietrack.contact.strip_contact_kernel`."""
+        return (self._strip_r,) + self._strip_f
+
     def normal(self, approach):
         """Unilateral Hertz law: ``(Q, k_C)``, both 0 for ``approach <= 0`` (separation)."""
         if not np.isfinite(np.sum(approach)):

@@ -103,10 +103,10 @@ class SimulationResult(Result):
         r, rd = y[:N], y[N:]
         names = ("Q", "Fx", "slip") + _LATERAL
         out = {k: np.empty((4, t.size)) for k in names}
-        for k, tk in enumerate(t):
-            cs = sim.contact_state(tk, r[:, k], rd[:, k])
+        if t.size:                           # all output times in one evaluation
+            cs = sim.contact_state(t, r, rd)
             for name in names:
-                out[name][:, k] = cs[name]
+                out[name][:] = cs[name]
         out["flange"] = out["flange"].astype(bool)
         mm = sim.modal
         info = {"track": mm.track.name, "bogie": mm.bogie.name, "v0_m_per_s": mm.v0,
