@@ -9,13 +9,15 @@ structure of (3.13) instead of a dense solve:
 
 * the parametric track terms are ``B^T d B`` with ``B`` the few track rows, so
   they are applied as ``B^T (d (B r))``;
-* the time-varying mass ``M(t) = I + W^T C(t) W`` is a low-rank change of the
-  identity: ``W`` stacks the eigen-rows of the two track mass changes (whose
-  weights ``lambda_k - 1/2`` are diagonal in ``C``) and, per eccentric ring,
-  the row ``cos(Theta) U_u - sin(Theta) U_w`` and the ring rotation row
-  ``U_t`` (coupled by ``m eps`` in ``C``).  The Woodbury form
-  ``M^-1 f = f - W^T C (I + G C)^-1 W f``, ``G = W W^T``, needs one small
-  LU-solve; ``G`` comes from the precomputed Gram matrix of the constant rows.
+* the time-varying mass ``M(t)`` is a low-rank change of the identity.  The
+  unbalance couples only the bending rows ``a_k = cos(Theta) U_u - sin(Theta) U_w``
+  of each eccentric ring with its rotation ``U_t`` (torsion coordinates, where
+  ``M`` is the identity), so the torsion block is eliminated exactly (Schur
+  complement); what remains is ``I + W^T D W`` with ``W`` the eigen-rows of the two
+  track mass changes (weights ``lambda_k - 1/2``, diagonal in ``D``) and the rows
+  ``a_k`` (``-H``, ``H = diag(m eps) U_t U_t^T diag(m eps)``).  The Woodbury form
+  ``f - W^T D (I + G D)^-1 W f``, ``G = W W^T``, needs one small LU solve; ``G``
+  comes from the precomputed Gram matrix of the constant rows.
 
 The creep law is the compiled one-contact strip law of :mod:`bogietrack.contact`
 (one source of its formulas with the float path).
@@ -28,7 +30,7 @@ import os
 
 import numpy as np
 
-__all__ = ["rhs_kernels", "rhs_core", "rk_step_core"]
+__all__ = ["rhs_kernels", "rhs_core", "rk_step_core", "rk_chunk_core", "compiled_rk45", "pack"]
 
 _CACHE = {}
 
@@ -253,29 +255,40 @@ def rhs_core(t, y, h, P, out):
         if c != 0.0:
             for j in range(N):
                 f[j] += c * G[i, j]
-    # acceleration: M(t)^-1 f by the Woodbury form
+    # acceleration: M(t)^-1 f.  M = [[S_0, X], [X^T, I]] on (other, torsion) coordinates,
+    # X = sum_k m eps_k a_k^T U_t,k; the Schur complement S = S_0 - X X^T = I + W^T D W with
+    # W = [track eigen-rows; a_k], D = [diag(cdiag); -H], H = diag(m eps) U_t U_t^T diag(m eps),
+    # solved by the Woodbury form S^-1 = I - W^T D (I + G D)^-1 W
     if param or unb:
-        nw = Wc.shape[0]          # constant rows: nt1 + nt2 track eigen-rows, U_u, U_w, U_t
         ntr = Lw.shape[0]
-        z = np.zeros(nw)
-        for i in range(nw):
+        it = ntr + 2 * nu                          # first U_t row of Wc
+        nr = ntr + nu if unb else ntr
+        cdiag = np.zeros(ntr)
+        for i in range(ntr):
+            cdiag[i] = (a1 if i < nt1 else a2) * Lw[i]
+        if unb:                                    # b = f - X f_T
+            for k in range(nu):
+                zt = 0.0
+                for j in range(N):
+                    zt += Wc[it + k, j] * f[j]
+                gz = U_me[k] * zt
+                cu = gz * cs[k]
+                cw = -gz * sn[k]
+                for j in range(N):
+                    f[j] -= cu * Wc[ntr + k, j] + cw * Wc[ntr + nu + k, j]
+        nz = ntr + 2 * nu if unb else ntr
+        z = np.zeros(nz)
+        for i in range(nz):
             s = 0.0
             for j in range(N):
                 s += Wc[i, j] * f[j]
             z[i] = s
-        # reduced rows: track (ntr), a_k = c U_u - s U_w (nu), U_t (nu)
-        nr = ntr + 2 * nu if unb else ntr
-        # T maps the constant rows to the reduced ones: row -> (index, weight) pairs
         zr = np.zeros(nr)
-        cdiag = np.zeros(ntr)
         for i in range(ntr):
             zr[i] = z[i]
-            cdiag[i] = (a1 if i < nt1 else a2) * Lw[i]
-        if unb:
-            for k in range(nu):
-                zr[ntr + k] = cs[k] * z[ntr + k] - sn[k] * z[ntr + nu + k]
-                zr[ntr + nu + k] = z[ntr + 2 * nu + k]
-        # G_r = T Gc T^T
+        for k in range(nu if unb else 0):
+            zr[ntr + k] = cs[k] * z[ntr + k] - sn[k] * z[ntr + nu + k]
+        # G = W W^T from the Gram matrix of the constant rows
         Gr = np.empty((nr, nr))
         for i in range(nr):
             ci, si, i0, i1 = _trow(i, ntr, nu, cs, sn)
@@ -289,33 +302,46 @@ def rhs_core(t, y, h, P, out):
                     if sj != 0.0:
                         g += si * sj * Gc[i1, j1]
                 Gr[i, j] = g
-        # A = I + G_r C, C: diag(cdiag) on track rows, m eps between a_k and t_k
+        H = np.empty((nu, nu))
+        for k in range(nu if unb else 0):
+            for l in range(nu):
+                H[k, l] = U_me[k] * U_me[l] * Gc[it + k, it + l]
+        # A = I + G D
         A = np.empty((nr, nr))
         for i in range(nr):
-            for j in range(nr):
-                if j < ntr:
-                    cj = Gr[i, j] * cdiag[j]
-                elif j < ntr + nu:
-                    cj = Gr[i, j + nu] * U_me[j - ntr]
-                else:
-                    cj = Gr[i, j - nu] * U_me[j - ntr - nu]
-                A[i, j] = cj + (1.0 if i == j else 0.0)
+            for j in range(ntr):
+                A[i, j] = Gr[i, j] * cdiag[j]
+            for l in range(nr - ntr):
+                s = 0.0
+                for k in range(nr - ntr):
+                    s -= Gr[i, ntr + k] * H[k, l]
+                A[i, ntr + l] = s
+            A[i, i] += 1.0
         yv = _lu_solve(A, zr)
-        # v = T^T C y, then acc = f - Wc^T v
-        v = np.zeros(nw)
+        # x = b - W^T D y
         for i in range(ntr):
-            v[i] = cdiag[i] * yv[i]
-        if unb:
-            for k in range(nu):
-                cy = U_me[k] * yv[ntr + nu + k]          # C y on the a_k row
-                v[ntr + k] = cs[k] * cy
-                v[ntr + nu + k] = -sn[k] * cy
-                v[ntr + 2 * nu + k] = U_me[k] * yv[ntr + k]
-        for i in range(nw):
-            vi = v[i]
+            vi = cdiag[i] * yv[i]
             if vi != 0.0:
                 for j in range(N):
                     f[j] -= Wc[i, j] * vi
+        for k in range(nr - ntr):
+            s = 0.0
+            for l in range(nr - ntr):
+                s -= H[k, l] * yv[ntr + l]
+            cu = cs[k] * s
+            cw = -sn[k] * s
+            for j in range(N):
+                f[j] -= cu * Wc[ntr + k, j] + cw * Wc[ntr + nu + k, j]
+        if unb:                                    # x_T = f_T - X^T x
+            for k in range(nu):
+                su = 0.0
+                sw = 0.0
+                for j in range(N):
+                    su += Wc[ntr + k, j] * f[j]
+                    sw += Wc[ntr + nu + k, j] * f[j]
+                c = U_me[k] * (cs[k] * su - sn[k] * sw)
+                for j in range(N):
+                    f[j] -= c * Wc[it + k, j]
     tot = 0.0
     for j in range(N):
         tot += f[j]
@@ -348,6 +374,7 @@ def _a1(buf, ints, k):
 def _a2(buf, ints, k):
     o, n, m = ints[11 + 4 * k], ints[12 + 4 * k], ints[13 + 4 * k]
     return buf[o:o + n * m].reshape((n, m))
+
 
 
 def _a3(buf, ints, k):
@@ -466,6 +493,49 @@ def rk_step_core(t, y, f, h_abs, direction, t_bound, max_step, min_step, rtol, a
         rejected = True
 
 
+def rk_chunk_core(t, y, f, h_abs, direction, t_bound, max_step, rtol, atol, A, B, C, E, Pd,
+                  K, P, h0, ts, ys, Qs, work):
+    """Up to ``ts.size - 1`` accepted RK45 steps (:func:`rk_step_core`) with their dense output.
+
+    Step ``m`` goes from ``ts[m]`` to ``ts[m + 1]`` with the start state ``ys[m]`` and
+    the dense-output coefficients ``Qs[m] = K^T P`` of :class:`scipy.integrate.RK45`.
+    Stops at ``t_bound``, on a step that became too small or after a non-finite
+    right-hand side.  Returns ``(status, m, h_abs, nfev, bad_t)``, status 1 or 0 (too
+    small); the last state in ``y`` and its derivative in ``f`` (both overwritten).
+    """
+    n = y.shape[0]
+    nfev = 0
+    bad_t = np.nan
+    m = 0
+    ts[0] = t
+    mmax = ts.shape[0] - 1
+    while m < mmax:
+        min_step = 10.0 * abs(np.nextafter(t, direction * np.inf) - t)
+        st, t_new, h, h_abs, nf, bad = rk_step_core(t, y, f, h_abs, direction, t_bound, max_step,
+                                                    min_step, rtol, atol, A, B, C, E, K, P, h0,
+                                                    work)
+        nfev += nf
+        if bad == bad and bad_t != bad_t:
+            bad_t = bad
+        if st == 0:
+            return 0, m, h_abs, nfev, bad_t
+        for j in range(n):
+            ys[m, j] = y[j]
+            for c in range(Pd.shape[1]):
+                acc = 0.0
+                for q in range(K.shape[0]):
+                    acc += K[q, j] * Pd[q, c]
+                Qs[m, j, c] = acc
+            y[j] = work[0, j]
+            f[j] = work[1, j]
+        t = t_new
+        m += 1
+        ts[m] = t
+        if bad_t == bad_t or direction * (t - t_bound) >= 0:
+            break
+    return 1, m, h_abs, nfev, bad_t
+
+
 def _make():
     import numba
 
@@ -479,7 +549,8 @@ def _make():
     helpers = {name: jit(g[name]) for name in ("_fillet", "_lu_solve", "_trow", "_a1", "_a2", "_a3")}
     rhs = jit(_rebind(rhs_core, dict(g, contact=contact, **helpers)))
     step = jit(_rebind(rk_step_core, dict(g, rhs=rhs)))
-    return rhs, step, contact
+    chunk = jit(_rebind(rk_chunk_core, dict(g, rk_step_core=step)))
+    return rhs, chunk, contact
 
 
 def _rebind(fn, g):
@@ -507,12 +578,14 @@ def rhs_kernels():
     return _CACHE["k"]
 
 
-def compiled_rk45(P, h0, report):
+def compiled_rk45(P, h0, report, steps=64):
     """A :class:`scipy.integrate.RK45` whose steps run in the compiled kernel.
 
     Same tableau, error norm, step control, dense output and initial step as
-    scipy's RK45 (only ``_step_impl`` is replaced); for :func:`scipy.integrate.solve_ivp`
-    as ``method=``.
+    scipy's RK45; one solver step of :func:`scipy.integrate.solve_ivp` is up to
+    ``steps`` RK45 steps taken in compiled code, with their dense output joined
+    piecewise (so the Python work per RK45 step is small).  For
+    :func:`scipy.integrate.solve_ivp` as ``method=``.
 
     Parameters
     ----------
@@ -522,6 +595,8 @@ def compiled_rk45(P, h0, report):
         Constant roughness (zeros).
     report : callable
         ``report(t)`` is called with the first time the right-hand side was not finite.
+    steps : int
+        RK45 steps per solver step.
 
     Returns
     -------
@@ -529,32 +604,57 @@ def compiled_rk45(P, h0, report):
         A subclass of :class:`scipy.integrate.RK45`.
     """
     import scipy.integrate
+    from scipy.integrate import DenseOutput
 
-    _, step, _ = rhs_kernels()
+    _, chunk, _ = rhs_kernels()
+
+    class _Piecewise(DenseOutput):
+        def __init__(self, ts, ys, Qs):
+            super().__init__(ts[0], ts[-1])
+            self.ts, self.ys, self.Qs = ts, ys, Qs
+            self.hs = np.diff(ts)
+
+        def _call_impl(self, t):
+            t = np.asarray(t, dtype=float)
+            k = np.clip(np.searchsorted(self.ts, t, side="right") - 1, 0, self.hs.size - 1)
+            h = self.hs[k]
+            x = (t - self.ts[k]) / h
+            p = np.cumprod(np.stack([x] * self.Qs.shape[2]), axis=0)    # x, x^2, x^3, x^4
+            if t.ndim == 0:
+                return h * (self.Qs[k] @ p) + self.ys[k]
+            return (h[:, None] * np.einsum("knc,ck->kn", self.Qs[k], p) + self.ys[k]).T
 
     class CompiledRK45(scipy.integrate.RK45):
-        """RK45 with the step in compiled code."""
+        """RK45 with its steps in compiled code, ``steps`` per solver step."""
 
         def _step_impl(self):
-            t = self.t
-            min_step = 10 * np.abs(np.nextafter(t, self.direction * np.inf) - t)
-            atol = np.broadcast_to(np.asarray(self.atol, dtype=float), (self.n,))
-            out = np.empty((2, self.n))
-            st, t_new, h, h_abs, nfev, bad = step(
-                t, self.y, self.f, float(self.h_abs), float(self.direction), float(self.t_bound),
-                float(self.max_step), float(min_step), float(self.rtol), np.ascontiguousarray(atol),
-                self.A, self.B, self.C, self.E, self.K, P, h0, out)
+            n = self.n
+            ts = np.empty(steps + 1)
+            ys = np.empty((steps, n))
+            Qs = np.empty((steps, n, self.P.shape[1]))
+            y = self.y.copy()
+            f = self.f.copy()
+            atol = np.ascontiguousarray(np.broadcast_to(np.asarray(self.atol, dtype=float), (n,)))
+            st, m, h_abs, nfev, bad = chunk(
+                self.t, y, f, float(self.h_abs), float(self.direction), float(self.t_bound),
+                float(self.max_step), float(self.rtol), atol, self.A, self.B, self.C, self.E,
+                np.ascontiguousarray(self.P, dtype=float), self.K, P, h0, ts, ys, Qs,
+                np.empty((2, n)))
             self.nfev += nfev
             if bad == bad:
                 report(bad)
-            if st == 0:
+            if m == 0:
                 return False, self.TOO_SMALL_STEP
-            self.h_previous = h
-            self.y_old = self.y
-            self.t = t_new
-            self.y = out[0]
+            self.pieces = (ts[:m + 1], ys[:m], Qs[:m])
+            self.h_previous = ts[m] - ts[m - 1]
+            self.y_old = ys[m - 1]
+            self.t = ts[m]
+            self.y = y
             self.h_abs = h_abs
-            self.f = out[1]
+            self.f = f
             return True, None
+
+        def _dense_output_impl(self):
+            return _Piecewise(*self.pieces)
 
     return CompiledRK45

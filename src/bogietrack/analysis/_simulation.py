@@ -756,6 +756,10 @@ class Simulation:
         if unb:
             rows += [self.U_u, self.U_w, self.U_t]
         Wc = np.ascontiguousarray(np.vstack(rows) if rows else np.zeros((0, N)))
+        tor = np.zeros(N, dtype=bool)
+        tor[self.modal.n_bending:self.modal.n_bending + self.modal.n_torsion] = True
+        if unb and (np.any(Wc[:Wc.shape[0] - nu][:, tor]) or np.any(self.U_t[:, ~tor])):
+            return None                     # the elimination of the torsion block needs this
         Lw = np.concatenate(Lw) if Lw else np.zeros(0)
         dDK = np.array([d1[1], d2[1], d1[2], d2[2]])
         from ._rhs_kernel import pack
