@@ -54,7 +54,7 @@ import numpy as np
 import scipy.integrate
 from scipy.linalg.lapack import dposv as _dposv
 
-from ..contact import WheelRailContact, fillet_nodes
+from ..contact import WheelRailContact, fillet_nodes, strip_kernel
 from .._validation import ParameterError, check_number
 from ._modal_equations import RAIL_UNDER, WHEELS, ModalModel
 from ..track import DOF_NAMES
@@ -604,9 +604,18 @@ class Simulation:
         xi, eta, phi, u = self._kinematics(sr, sv)
         if batch:                            # the creep law on a flat list of contacts
             shp = Q.shape
-            flat = [np.ascontiguousarray(np.broadcast_to(a, shp)).ravel() for a in (Q, xi, eta, phi)]
+            flat = [np.ascontiguousarray(np.broadcast_to(a, shp), dtype=float).ravel()
+                    for a in (Q, xi, eta, phi)]
+            c = self.contact
+            kern = strip_kernel() if (self.creep == "nonlinear" and c.method == "strip"
+                                      and c.mu > 0.0) else None
+            o = None
+            if kern is not None:             # the compiled strip law, as for the four wheels
+                arg = c.strip_arguments
+                o = kern(*flat, arg[0], arg[1:], np.empty((4, Q.size)))
+                o = o[:3] if math.isfinite(o.sum()) else None
             Fx, Fy, Mz = (np.reshape(a, shp) if np.size(a) == Q.size else a
-                          for a in self._tangential(*flat))
+                          for a in (self._tangential(*flat) if o is None else o))
             phi = np.broadcast_to(phi, shp)
         else:
             Fx, Fy, Mz = self._tangential(Q, xi, eta, phi)
