@@ -731,9 +731,17 @@ class Simulation:
             return self._nonfinite(t, y)
         return np.concatenate([rd, acc])
 
-    def _kernel_data(self):
+    def kernel_data(self):
         """The packed model for the compiled right-hand side, or None if not applicable.
 
+        Returns
+        -------
+        tuple or None
+            ``(ints, floats, buffer)`` of :func:`bogietrack.analysis.rhs_kernels`'s
+            ``rhs``; None without numba or for a configuration it does not cover.
+
+        Notes
+        -----
         Applies to the nonlinear strip creep law (friction > 0), Hertz either way,
         with or without the lateral subsystem, the parametric track, the static
         unbalances and the kinematic coupling; not to user forces, dynamic
@@ -812,7 +820,7 @@ class Simulation:
             If numba is not installed or the configuration is not covered (user
             forces, dynamic unbalances, linear or no creep, other creep laws).
         """
-        P = self._kernel_data()
+        P = self.kernel_data()
         if P is None:
             raise ParameterError("kernel", "compiled", "numba installed and a configuration it "
                                  "covers (nonlinear strip creep, no user force, no dynamic unbalance)")
@@ -915,12 +923,12 @@ class Simulation:
         fun, meth = self.rhs, method
         if kernel not in ("auto", "compiled", "numpy"):
             raise ParameterError("kernel", kernel, "one of auto, compiled, numpy")
-        if kernel != "numpy" and (kernel == "compiled" or self._kernel_data() is not None):
+        if kernel != "numpy" and (kernel == "compiled" or self.kernel_data() is not None):
             fun = self.rhs_compiled
             if method == "RK45" and self.roughness is None:
                 from ._rhs_kernel import compiled_rk45
 
-                meth = compiled_rk45(self._kernel_refresh(self._kernel_data()), np.zeros(4),
+                meth = compiled_rk45(self._kernel_refresh(self.kernel_data()), np.zeros(4),
                                      self._report_nonfinite)
         sol = scipy.integrate.solve_ivp(fun, (t_start, t_end), y0, method=meth, t_eval=t_eval,
                                         rtol=rtol, atol=atol, events=finite, **kw)
