@@ -111,6 +111,8 @@ def rhs_core(t, y, h, P, out):
      lx, ly, ls, mu, ks, km) = (fl[0], fl[1], fl[2], fl[3], fl[4], fl[5], fl[6], fl[7], fl[8],
                                 fl[9], fl[10], fl[11], fl[12], fl[13], fl[14], fl[15], fl[16],
                                 fl[17], fl[18], fl[19])
+    # bending coordinates [0, jb1) carry U_u, U_w; torsion [jt0, jt1) carries U_t
+    jb1, jt0, jt1 = int(fl[20]), int(fl[20]), int(fl[21])
     Sr, Sv, C_nc, G, Bt, fK, Wc, Gc, R = (_a2(buf, ints, 0), _a2(buf, ints, 1), _a2(buf, ints, 7),
                                           _a2(buf, ints, 8), _a2(buf, ints, 9), _a2(buf, ints, 11),
                                           _a2(buf, ints, 12), _a2(buf, ints, 13),
@@ -269,18 +271,18 @@ def rhs_core(t, y, h, P, out):
         if unb:                                    # b = f - X f_T
             for k in range(nu):
                 zt = 0.0
-                for j in range(N):
+                for j in range(jt0, jt1):
                     zt += Wc[it + k, j] * f[j]
                 gz = U_me[k] * zt
                 cu = gz * cs[k]
                 cw = -gz * sn[k]
-                for j in range(N):
+                for j in range(jb1):
                     f[j] -= cu * Wc[ntr + k, j] + cw * Wc[ntr + nu + k, j]
         nz = ntr + 2 * nu if unb else ntr
         z = np.zeros(nz)
         for i in range(nz):
             s = 0.0
-            for j in range(N):
+            for j in range(N if i < ntr else jb1):
                 s += Wc[i, j] * f[j]
             z[i] = s
         zr = np.zeros(nr)
@@ -288,20 +290,23 @@ def rhs_core(t, y, h, P, out):
             zr[i] = z[i]
         for k in range(nu if unb else 0):
             zr[ntr + k] = cs[k] * z[ntr + k] - sn[k] * z[ntr + nu + k]
-        # G = W W^T from the Gram matrix of the constant rows
+        # G = W W^T from the Gram matrix of the constant rows (track, U_u, U_w)
         Gr = np.empty((nr, nr))
-        for i in range(nr):
-            ci, si, i0, i1 = _trow(i, ntr, nu, cs, sn)
-            for j in range(nr):
-                cj, sj, j0, j1 = _trow(j, ntr, nu, cs, sn)
-                g = ci * cj * Gc[i0, j0]
-                if sj != 0.0:
-                    g += ci * sj * Gc[i0, j1]
-                if si != 0.0:
-                    g += si * cj * Gc[i1, j0]
-                    if sj != 0.0:
-                        g += si * sj * Gc[i1, j1]
-                Gr[i, j] = g
+        for i in range(ntr):
+            for j in range(ntr):
+                Gr[i, j] = Gc[i, j]
+        for k in range(nr - ntr):
+            ck, sk = cs[k], sn[k]
+            iu_, iw_ = ntr + k, ntr + nu + k
+            for i in range(ntr):
+                g = ck * Gc[i, iu_] - sk * Gc[i, iw_]
+                Gr[i, ntr + k] = g
+                Gr[ntr + k, i] = g
+            for l in range(nr - ntr):
+                cl, sl = cs[l], sn[l]
+                ju, jw = ntr + l, ntr + nu + l
+                Gr[ntr + k, ntr + l] = ck * (cl * Gc[iu_, ju] - sl * Gc[iu_, jw]) \
+                    - sk * (cl * Gc[iw_, ju] - sl * Gc[iw_, jw])
         H = np.empty((nu, nu))
         for k in range(nu if unb else 0):
             for l in range(nu):
@@ -330,17 +335,17 @@ def rhs_core(t, y, h, P, out):
                 s -= H[k, l] * yv[ntr + l]
             cu = cs[k] * s
             cw = -sn[k] * s
-            for j in range(N):
+            for j in range(jb1):
                 f[j] -= cu * Wc[ntr + k, j] + cw * Wc[ntr + nu + k, j]
         if unb:                                    # x_T = f_T - X^T x
             for k in range(nu):
                 su = 0.0
                 sw = 0.0
-                for j in range(N):
+                for j in range(jb1):
                     su += Wc[ntr + k, j] * f[j]
                     sw += Wc[ntr + nu + k, j] * f[j]
                 c = U_me[k] * (cs[k] * su - sn[k] * sw)
-                for j in range(N):
+                for j in range(jt0, jt1):
                     f[j] -= c * Wc[it + k, j]
     tot = 0.0
     for j in range(N):
@@ -353,17 +358,6 @@ def rhs_core(t, y, h, P, out):
         out[j] = y[N + j]
         out[N + j] = f[j]
     return True
-
-
-def _trow(i, ntr, nu, cs, sn):
-    """Weights and constant rows of reduced row ``i``: ``a_k = c U_u - s U_w``, else one row."""
-    if i < ntr:
-        return 1.0, 0.0, i, i
-    if i < ntr + nu:
-        k = i - ntr
-        return cs[k], -sn[k], ntr + k, ntr + nu + k
-    k = i - ntr - nu
-    return 1.0, 0.0, ntr + 2 * nu + k, ntr + 2 * nu + k
 
 
 def _a1(buf, ints, k):
@@ -385,7 +379,7 @@ def _a3(buf, ints, k):
 def pack(ints, floats, arrays):
     """Pack the model for :func:`rhs_core`: ``(ints, floats, buffer)``.
 
-    ``ints`` are the 11 integer switches, ``floats`` the 20 constants, ``arrays``
+    ``ints`` are the 11 integer switches, ``floats`` the 22 constants, ``arrays``
     the 20 arrays in the order :func:`rhs_core` reads them; each array's offset
     and shape follow the switches in the integer vector.
     """
@@ -546,7 +540,7 @@ def _make():
         return None
     g = dict(globals())
     jit = numba.njit(fastmath={"reassoc", "contract"})
-    helpers = {name: jit(g[name]) for name in ("_fillet", "_lu_solve", "_trow", "_a1", "_a2", "_a3")}
+    helpers = {name: jit(g[name]) for name in ("_fillet", "_lu_solve", "_a1", "_a2", "_a3")}
     rhs = jit(_rebind(rhs_core, dict(g, contact=contact, **helpers)))
     step = jit(_rebind(rk_step_core, dict(g, rhs=rhs)))
     chunk = jit(_rebind(rk_chunk_core, dict(g, rk_step_core=step)))

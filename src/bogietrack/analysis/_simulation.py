@@ -775,7 +775,10 @@ class Simulation:
         Wc = np.ascontiguousarray(np.vstack(rows) if rows else np.zeros((0, N)))
         tor = np.zeros(N, dtype=bool)
         tor[self.modal.n_bending:self.modal.n_bending + self.modal.n_torsion] = True
-        if unb and (np.any(Wc[:Wc.shape[0] - nu][:, tor]) or np.any(self.U_t[:, ~tor])):
+        bend = np.zeros(N, dtype=bool)
+        bend[:self.modal.n_bending] = True
+        if unb and (np.any(Wc[:Wc.shape[0] - nu][:, tor]) or np.any(self.U_t[:, ~tor])
+                    or np.any(self.U_u[:, ~bend]) or np.any(self.U_w[:, ~bend])):
             return None                     # the elimination of the torsion block needs this
         Lw = np.concatenate(Lw) if Lw else np.zeros(0)
         dDK = np.array([d1[1], d2[1], d1[2], d2[2]])
@@ -789,7 +792,8 @@ class Simulation:
                   int(self.parametric), int(unb), nu, self._ir, self._iv, self._iu, nt1),
                  (self.Q0, self.k_c, self.delta0, c.approach_coefficient, self.v0, self.r0, self.cone,
                   self.a_p, self.b_p, self.dy0_p, self.Omega, self._px, self._ph1, self._ph2)
-                 + tuple(c.strip_arguments[1:]),
+                 + tuple(c.strip_arguments[1:])
+                 + (self.modal.n_bending, self.modal.n_bending + self.modal.n_torsion),
                  (self._Sr, self._Sv, self.xi_curve, self.eta_curve, self.zeta, self.f_const,
                   self.Kd, self.C_nc, self._G, B, dDK, np.array(self.fK), Wc, Wc @ Wc.T, Lw,
                   self.U_me if unb else np.zeros(0), self.U_ph if unb else np.zeros(0), gx, gw,
