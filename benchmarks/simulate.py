@@ -49,7 +49,7 @@ def _kernel_parts(sim, n=2000):
     """Cost of the compiled RHS with parts switched off (min of repeats), in us."""
     import numba
 
-    rhs = bt.analysis.rhs_kernels()[0]
+    rhs = bt.analysis.Simulation.compiled_kernels()[0]
 
     @numba.njit
     def loop(n, y, h, P, out):

@@ -8,6 +8,5 @@ from ._natural_modes import modes_result
 from ._modal_equations import ModalModel, creep_damping_coefficient, discrete_damping
 from ._frf import frf
 from ._simulation import Simulation
-from ._rhs_kernel import rhs_kernels
 
-__all__ = ['track_result', 'DEFAULT_FREQS', 'modes_result', 'ModalModel', 'creep_damping_coefficient', 'discrete_damping', 'frf', 'Simulation', 'rhs_kernels']
+__all__ = ['track_result', 'DEFAULT_FREQS', 'modes_result', 'ModalModel', 'creep_damping_coefficient', 'discrete_damping', 'frf', 'Simulation']

@@ -492,7 +492,7 @@ def rk_chunk_core(t, y, f, h_abs, direction, t_bound, max_step, rtol, atol, A, B
     """Up to ``ts.size - 1`` accepted RK45 steps (:func:`rk_step_core`) with their dense output.
 
     Step ``m`` goes from ``ts[m]`` to ``ts[m + 1]`` with the start state ``ys[m]`` and
-    the dense-output coefficients ``Qs[m] = K^T P`` of :class:`scipy.integrate.RK45`.
+    the dense-output coefficients ``Qs[m] = (K^T P)^T`` of :class:`scipy.integrate.RK45`.
     Stops at ``t_bound``, on a step that became too small or after a non-finite
     right-hand side.  Returns ``(status, m, h_abs, nfev, bad_t)``, status 1 or 0 (too
     small); the last state in ``y`` and its derivative in ``f`` (both overwritten).
@@ -513,13 +513,16 @@ def rk_chunk_core(t, y, f, h_abs, direction, t_bound, max_step, rtol, atol, A, B
             bad_t = bad
         if st == 0:
             return 0, m, h_abs, nfev, bad_t
+        for c in range(Pd.shape[1]):
+            for j in range(n):
+                Qs[m, c, j] = 0.0
+            for q in range(K.shape[0]):
+                pq = Pd[q, c]
+                if pq != 0.0:
+                    for j in range(n):
+                        Qs[m, c, j] += K[q, j] * pq
         for j in range(n):
             ys[m, j] = y[j]
-            for c in range(Pd.shape[1]):
-                acc = 0.0
-                for q in range(K.shape[0]):
-                    acc += K[q, j] * Pd[q, c]
-                Qs[m, j, c] = acc
             y[j] = work[0, j]
             f[j] = work[1, j]
         t = t_new
@@ -613,10 +616,10 @@ def compiled_rk45(P, h0, report, steps=64):
             k = np.clip(np.searchsorted(self.ts, t, side="right") - 1, 0, self.hs.size - 1)
             h = self.hs[k]
             x = (t - self.ts[k]) / h
-            p = np.cumprod(np.stack([x] * self.Qs.shape[2]), axis=0)    # x, x^2, x^3, x^4
+            p = np.cumprod(np.stack([x] * self.Qs.shape[1]), axis=0)    # x, x^2, x^3, x^4
             if t.ndim == 0:
-                return h * (self.Qs[k] @ p) + self.ys[k]
-            return (h[:, None] * np.einsum("knc,ck->kn", self.Qs[k], p) + self.ys[k]).T
+                return h * (p @ self.Qs[k]) + self.ys[k]
+            return (h[:, None] * np.einsum("kcn,ck->kn", self.Qs[k], p) + self.ys[k]).T
 
     class CompiledRK45(scipy.integrate.RK45):
         """RK45 with its steps in compiled code, ``steps`` per solver step."""
@@ -625,7 +628,7 @@ def compiled_rk45(P, h0, report, steps=64):
             n = self.n
             ts = np.empty(steps + 1)
             ys = np.empty((steps, n))
-            Qs = np.empty((steps, n, self.P.shape[1]))
+            Qs = np.empty((steps, self.P.shape[1], n))
             y = self.y.copy()
             f = self.f.copy()
             atol = np.ascontiguousarray(np.broadcast_to(np.asarray(self.atol, dtype=float), (n,)))

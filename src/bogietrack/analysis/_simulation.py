@@ -737,8 +737,8 @@ class Simulation:
         Returns
         -------
         tuple or None
-            ``(ints, floats, buffer)`` of :func:`bogietrack.analysis.rhs_kernels`'s
-            ``rhs``; None without numba or for a configuration it does not cover.
+            ``(ints, floats, buffer)`` for the ``rhs`` of :meth:`compiled_kernels`;
+            None without numba or for a configuration it does not cover.
 
         Notes
         -----
@@ -801,6 +801,21 @@ class Simulation:
         self._f_const_at = slice(P[0][11 + 4 * 5], P[0][11 + 4 * 5] + N)
         self._kernel = P
         return P
+
+    @staticmethod
+    def compiled_kernels():
+        """The compiled kernels of the extra ``bogietrack[fast]``, or None without numba.
+
+        Returns
+        -------
+        tuple or None
+            ``(rhs, rk_chunk, contact)``: ``rhs(t, y, h, P, out) -> finite`` with ``P``
+            from :meth:`kernel_data` and ``h`` the roughness of the four wheels, the
+            compiled RK45 steps and the compiled one-contact strip law.
+        """
+        from ._rhs_kernel import rhs_kernels
+
+        return rhs_kernels()
 
     def rhs_compiled(self, t, y):
         """:meth:`rhs` by the compiled kernel of the extra ``bogietrack[fast]`` (numba).
