@@ -11,10 +11,10 @@
 
 ``--sizes`` adds the cost per simulated second against the number of modal
 coordinates (basis_f_max 600/1000/1300/2000 Hz), ``--methods`` the integrators and
-tolerances against the tight run.  The last line is
+tolerances against the tight run, ``--parts`` the statement groups of the numpy RHS.  The last line is
 ``wall_s_per_sim_s=X baseline_wall_s_per_sim_s=Y n_coordinates=N``.
 
-Run with ``OPENBLAS_NUM_THREADS=1 python benchmarks/simulate.py [--sizes] [--methods]``.
+Run with ``OPENBLAS_NUM_THREADS=1 python benchmarks/simulate.py [--sizes] [--methods] [--parts]``.
 """
 
 import sys
@@ -70,6 +70,55 @@ def _kernel_parts(sim, n=2000):
     return res
 
 
+def _numpy_parts(sim, t=0.0123):
+    """Each statement group of the numpy ``Simulation.rhs`` timed alone on one state (us).
+
+    Mirrors the statements of ``rhs`` (it reads the simulation's internal arrays, as a
+    line profile would).
+    """
+    from scipy.linalg.lapack import dposv
+
+    s, N = sim, sim.N
+    rng = np.random.default_rng(0)
+    y = s.static_state() + np.concatenate([1e-6 * rng.standard_normal(N), 1e-4 * rng.standard_normal(N)])
+    r, rd = y[:N], y[N:]
+    sr, sv = s._Sr @ r, s._Sv @ rd
+    Q = s._normal_force(t, sr[:4])
+    xi, eta, phi, u = s._kinematics(sr, sv)
+    a1, a2 = 0.1, -0.2
+    M = s._eye + a1 * s.dM[0] + a2 * s.dM[1]
+    coef = np.zeros(s._ng)
+
+    def param_f():
+        f = np.zeros(N)
+        f -= a1 * (s.dD[0] @ rd + s.dK[0] @ r) + a2 * (s.dD[1] @ rd + s.dK[1] @ r)
+        f += a1 * s.fK[0] + a2 * s.fK[1]
+
+    def unb():
+        ang = s.Omega * t + sr[s._ir:] + s.U_ph
+        sn, c = np.sin(ang), np.cos(ang)
+        P = ((s.U_me * c) @ s._UuUt - (s.U_me * sn) @ s._UwUt).reshape(N, N)
+        return M + P + P.T
+
+    M2 = unb()
+    parts = {
+        "sensing (Sr r, Sv r')": lambda: (s._Sr @ r, s._Sv @ rd),
+        "Hertz law": lambda: s._normal_force(t, sr[:4]),
+        "creepages and spin": lambda: s._kinematics(sr, sv),
+        "creep law (4 wheels)": lambda: s.contact.creep_forces(Q, xi, eta, phi),
+        "flange": lambda: s._flange(Q, u),
+        "modal stiffness and damping": lambda: s.f_const - s.Kd * r - s.C_nc @ rd,
+        "parametric track forces (dD, dK, fK)": param_f,
+        "parametric track mass M(t)": lambda: s._eye + a1 * s.dM[0] + a2 * s.dM[1],
+        "unbalance mass coupling P + P^T": unb,
+        "generalized forces coef @ G": lambda: coef @ s._G,
+        "dense solve of M(t) (dposv)": lambda: dposv(M2, rd),
+    }
+    whole = _per_call(lambda: s.rhs(t, y), 300, repeat=7)
+    out = {k: _per_call(fn, 300, repeat=7) for k, fn in parts.items()}
+    return whole, out
+
+
 def main(argv):
     b, t = bt.presets.bogie("25ANa"), bt.presets.track("hard")
     system = bt.System(b, t, v0=75.6)
@@ -109,6 +158,14 @@ def main(argv):
         y2 = y if s2.N == sim.N else np.concatenate([1e-5 * rng.standard_normal(s2.N),
                                                       1e-3 * rng.standard_normal(s2.N)])
         print(f"  RHS {name}: {1e6 * _per_call(lambda: s2.rhs(0.0123, y2), n):.1f} us")
+    if "--parts" in argv:
+        whole, parts = _numpy_parts(sim)
+        print(f"numpy RHS by statement groups (each timed alone), whole {1e6 * whole:.0f} us:")
+        for k, v in parts.items():
+            print(f"| {k} | {1e6 * v:.0f} us | {100 * v / whole:.0f} % |")
+        rest = whole - sum(parts.values())
+        print(f"| the rest (Python statements, temporaries, checks) | {1e6 * rest:.0f} us | "
+              f"{100 * rest / whole:.0f} % |")
     fast = sim.kernel_data() is not None
     if fast:
         one = _per_call(lambda: sim.rhs_compiled(0.0123, y), n)

@@ -94,3 +94,20 @@ def test_kernel_option(modal):
         sim.rhs_compiled(0.0, np.zeros(2 * sim.N))
     with pytest.raises(ParameterError):
         Simulation(modal).run(0.001, kernel="fortran")
+
+
+def test_a_wrong_kernel_is_not_used(modal, monkeypatch):
+    """The compiled path is checked against the reference once per Simulation (a stale
+    compiled cache, say): a kernel that disagrees is dropped and the numpy path runs."""
+    import bogietrack.analysis._rhs_kernel as rk
+
+    def wrong(t, y, h, P, out):
+        out[:] = 0.0
+        return True
+
+    monkeypatch.setattr(rk, "rhs_kernels", lambda: (wrong, None, None))
+    sim = Simulation(modal)
+    assert sim.kernel_data() is None
+    res = sim.run(0.002)
+    ref = Simulation(modal).run(0.002, kernel="numpy")
+    assert np.array_equal(res.Q, ref.Q)

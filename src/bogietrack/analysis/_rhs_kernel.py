@@ -542,7 +542,7 @@ def _make():
     if contact is None:
         return None
     g = dict(globals())
-    jit = numba.njit(fastmath={"reassoc", "contract"}, error_model="numpy")
+    jit = numba.njit(fastmath={"reassoc", "contract"}, error_model="numpy", cache=True)
     helpers = {name: jit(g[name]) for name in ("_fillet", "_lu_solve", "_a1", "_a2", "_a3")}
     rhs = jit(_rebind(rhs_core, dict(g, contact=contact, **helpers)))
     step = jit(_rebind(rk_step_core, dict(g, rhs=rhs)))

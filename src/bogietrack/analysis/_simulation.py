@@ -799,7 +799,18 @@ class Simulation:
                   self.U_me if unb else np.zeros(0), self.U_ph if unb else np.zeros(0), gx, gw,
                   rows))
         self._f_const_at = slice(P[0][11 + 4 * 5], P[0][11 + 4 * 5] + N)
+        # verified once against the reference (guards against a stale compiled cache)
+        rng = np.random.default_rng(11)
+        y = np.concatenate([1e-6 * rng.standard_normal(N), 1e-4 * rng.standard_normal(N)])
+        out = np.empty(2 * N)
         self._kernel = P
+        self._kernel_refresh(P)
+        ok = rhs_kernels()[0](0.0123, y, self._z4 if self.roughness is None else
+                              np.asarray(self.roughness(0.0123), dtype=float), P, out)
+        ref = self.rhs(0.0123, y)
+        if not ok or not np.max(np.abs(out - ref)) <= 1e-10 * np.max(np.abs(ref)):
+            self._kernel = False
+            return None
         return P
 
     @staticmethod
