@@ -22,6 +22,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import bogietrack as bt
+import bogietrack.studies  # noqa: F401  (stubbed below)
 from bogietrack.cli import main
 
 FAST = dict(max_examples=120, deadline=None, suppress_health_check=list(HealthCheck))
@@ -162,6 +163,9 @@ PRESET_T = st.sampled_from(["hard", "soft", "very_hard", "nope", "./nope", "bin.
                             "d", "25ANa"])
 PRESET_B = st.sampled_from(["25ANa", "nope", "./nope", "bin.toml", "mm.toml", "hard", ""])
 WHEEL = st.sampled_from(["ws1/left", "ws1/right", "ws2/left", "ws2/right", "ws3/left", "", "left"])
+PATH_DIR = st.sampled_from(["d", "new_dir", "/missing/dir", "existing.png", "", "d/sub"])
+GRID = st.sampled_from(["30:90:13", "30:90:0", "90:30:3", "a:b:c", "1:2", "30:90:100000", "1:1:1"])
+FILE_IN = st.sampled_from(["nope.npz", "existing.png", "bin.toml", "bad.toml", "", "d", "nope.json"])
 
 SPEC = {
     "presets": {"--json": None},
@@ -188,6 +192,27 @@ SPEC = {
                  "--rtol": num(1e-10, 1e-3), "--json": None, "--plot": PATH_OUT, "--save": PATH_OUT},
     "identify-bogie": {"--bogie": PRESET_B, "--track": PRESET_T, "--spin": num(-500.0, 500.0), "--max-nfev": st.one_of(st.integers(1, 10000).map(str), INT),
                        "--out": PATH_OUT, "--table": PATH_OUT, "--dry-run": None, "--json": None},
+    # the study commands (their work is stubbed like the analyses: these check the arguments)
+    "paper": {"--out": PATH_DIR, "--quick": None, "--json": None, "-q": None, "-v": None},
+    "run": {"--out": PATH_DIR, "--json": None, "-q": None, "-v": None},
+    "rerun": {"--save": PATH_OUT, "--json": None},
+    "config": {},
+    "sweep": {"--out": PATH_DIR, "--v0": st.lists(st.one_of(num(1.0, 120.0), GRID), min_size=1, max_size=3),
+              "--track": st.lists(PRESET_T, min_size=1, max_size=2), "--bogie": PRESET_B,
+              "--curve-radius": st.lists(st.one_of(num(-8000.0, -150.0), num(150.0, 8000.0), st.just("inf")),
+                                         min_size=1, max_size=2),
+              "--cant": st.lists(num(0.0, 0.25), min_size=1, max_size=2),
+              "--amplitude": st.lists(num(0.0, 10.0), min_size=1, max_size=2),
+              "--corrugation": st.sampled_from(["0.06,10e-6,right", "0.06,10e-6", "x", "0,1e-6,left", "0.06,-1,both",
+                                                "0.06,1e-5,middle", ""]),
+              "--polygon": st.sampled_from(["20,5e-5", "20,5e-5,0,ws1/right", "0,1e-5", "a,b", "20,5e-5,0,ws9/left"]),
+              "--roughness": st.sampled_from(["iso3095", "iso3095,1", "nope", "iso3095,1,0.01,0.1", "bin.toml",
+                                              "iso3095,x"]),
+              "--t-end": num(0.0, 100.0), "--t-from": num(0.0, 100.0), "--basis-fmax": num(1.0, 5000.0),
+              "--hertz": st.sampled_from(["nonlinear", "linear", "x"]),
+              "--creep": st.sampled_from(["nonlinear", "linear", "none", "x"]), "--no-parametric": None,
+              "--no-unbalance": None, "--method": st.sampled_from(["RK45", "DOP853", "Euler", ""]),
+              "--rtol": num(1e-10, 1e-3), "--workers": INT, "--no-plot": None, "--json": None, "-q": None, "-v": None},
 }
 
 
@@ -202,6 +227,10 @@ def argv(draw):
         out += draw(st.lists(PRESET_T, max_size=3))
     if cmd == "identify-track":
         out += draw(st.lists(st.sampled_from(["soft", "hard", "very_hard", "medium"]), max_size=2))
+    if cmd == "config":
+        return ["config", "init"] + draw(st.sampled_from([[], ["--force"], ["x", "y"]]))
+    if cmd in ("rerun", "run"):
+        out += draw(st.lists(FILE_IN, min_size=0, max_size=2))
     spec = SPEC[cmd]
     for opt in draw(st.lists(st.sampled_from(sorted(spec)), max_size=6)):  # with repeats
         strat = spec[opt]
@@ -239,6 +268,9 @@ def cli_env(tmp_path_factory, monkeypatch):
         monkeypatch.setattr(bt.System, m, _stub(m, record))
     monkeypatch.setattr(bt.track, "identify_track", _stub("identify_track", record))
     monkeypatch.setattr(bt.bogie, "identify_bogie", _stub("identify_bogie", record))
+    for m in ("run_sweep", "paper_report", "run_config"):
+        monkeypatch.setattr(bt.studies, m, _stub(m, record))
+    monkeypatch.setattr(bt, "rerun", _stub("rerun", record))
     return d, record
 
 
@@ -266,6 +298,11 @@ def _sane_call(name, a, kw):
         assert cd is None or 2 <= len(cd) <= 101
     if name == "identify_bogie":
         assert 1 <= kw["max_nfev"] <= 10_000
+    if name == "run_sweep":
+        import numpy as np
+
+        v = np.asarray(a[1], dtype=float)
+        assert v.size >= 1 and np.all(np.isfinite(v)) and np.all((v > 0) & (v <= 120))
 
 
 def _check_cli(capsys, env, args):
@@ -296,7 +333,7 @@ def _check_cli(capsys, env, args):
         assert out == "", (args, out)
     elif code == 0:
         TALLY["cli: exit 0"] += 1
-        assert args[0] in ("presets", "preset") or "--help" in args, (args, out, err)
+        assert args[0] in ("presets", "preset", "config") or "--help" in args, (args, out, err)
         assert out.strip(), args
     else:
         TALLY[f"cli: exit {code}"] += 1
