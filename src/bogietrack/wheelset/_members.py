@@ -277,16 +277,7 @@ def _krylov_basis(lam, xi, nder):
 def _exp_basis(lam, xi, nder):
     """Basis cos z, sin z, exp(-z), exp(-(lam - z)), z = lam xi, and xi-derivatives."""
     xi = np.atleast_1d(np.asarray(xi, dtype=float))
-    z = lam * xi
-    c, s, e1, e2 = np.cos(z), np.sin(z), np.exp(-z), np.exp(-(lam - z))
-    # d/dz cos = -sin, d/dz sin = cos
-    out = []
-    cs = [(c, s), (-s, c), (-c, -s), (s, -c)]
-    for n in range(nder + 1):
-        f = lam ** n
-        a, b = cs[n % 4]
-        out.append(np.stack([f * a, f * b, f * (-1) ** n * e1, f * e2], axis=-1))
-    return np.array(out)
+    return _exp_basis_many(np.array([float(lam)]), xi[None, :], nder)[:, 0]
 
 
 def bending_shape_matrix(EI, rhoA, L, omega, x, nder=0):
