@@ -88,3 +88,99 @@ def test_invalid_edit_one_line_error(tmp_path, capsys):
 def test_unknown_preset_exit_2(capsys):
     code, out, err = run(capsys, "track", "--track", "granite")
     assert code == 2 and "granite" in err and len(err.strip().splitlines()) == 1
+
+
+# ----------------------------------------------------------------------------- progress on stderr
+def _progress_lines(err, task):
+    return [ln for ln in err.splitlines() if ln.startswith(f"{task}: ")]
+
+
+def test_simulate_progress_with_verbose_not_with_quiet_nor_off_a_terminal(capsys, monkeypatch):
+    argv = ["simulate", "--t-end", "0.02", "--basis-fmax", "300", "--json"]
+    code, out, err = run(capsys, *argv, "-v")
+    assert code == 0 and json.loads(out)["success"]
+    lines = _progress_lines(err, "simulate")
+    assert lines[0].startswith("simulate: setting up  (0 % of 0.02 s)")
+    assert lines[1].startswith("simulate: integrating") and lines[-1].startswith("simulate: finished  (100 % of")
+    assert "RHS evaluations" in err                              # -v: the detail lines
+    code, out, err = run(capsys, *argv, "--quiet")
+    assert code == 0 and err == ""
+    code, out, err = run(capsys, *argv, "-q", "-v")                # --quiet wins
+    assert code == 0 and err == ""
+    code, out, err = run(capsys, *argv)                           # stderr is not a terminal here
+    assert code == 0 and err == ""
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: True, raising=False)
+    code, out, err = run(capsys, *argv)
+    lines = _progress_lines(err, "simulate")                      # a terminal: first and last at least
+    assert code == 0 and lines[0].startswith("simulate: setting up") and "finished" in lines[-1]
+    assert "RHS evaluations" not in err
+
+
+def test_terminal_lines_are_throttled_verbose_gets_every_event(monkeypatch, capsys):
+    """21 events of a fast run: a terminal gets the first and the last, -v every one; the steps
+    of a study keep their format (the analyses stubbed)."""
+    import bogietrack as bt
+    import bogietrack.studies
+
+    def fake_simulate(self, t_end, basis_f_max=None, run=None, progress=None, **options):
+        for k in range(21):
+            progress({"task": "simulate", "key": f"t = {k / 100:g} s", "done": k / 100, "total": 0.2,
+                      "unit": "s", "elapsed_s": k * 0.001, "detail": "d"})
+        raise KeyboardInterrupt
+
+    def fake_sweep(out, v0, progress=None, **kw):
+        progress({"done": 1, "total": 4, "key": "v0=40", "skipped": False, "elapsed_s": 10.0})
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(bt.System, "simulate", fake_simulate)
+    monkeypatch.setattr(bt.studies, "run_sweep", fake_sweep)
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: True, raising=False)
+    for flags, n in (([], 2), (["-v"], 21)):
+        code, _, err = run(capsys, "simulate", "--t-end", "0.2", *flags)
+        lines = _progress_lines(err, "simulate")
+        assert code == 130 and len(lines) == n
+        assert lines[0].startswith("simulate: t = 0 s  (0 % of 0.2 s)  0.0 s") and "(100 % of 0.2 s)" in lines[-1]
+        assert ("        d" in err.splitlines()) == bool(flags)
+    code, _, err = run(capsys, "sweep", "--out", "x", "--v0", "40")
+    assert code == 130 and err == "[1/4] v0=40 done  10 s, ~30 s left\n"
+
+
+def test_modes_progress(capsys):
+    code, out, err = run(capsys, "modes", "--bending-fmax", "30", "--torsion-fmax", "400", "--campbell", "2",
+                         "--json", "-v")
+    assert code == 0 and json.loads(out)["campbell"]
+    lines = _progress_lines(err, "modes")
+    assert lines[0].startswith("modes: bending modes") and "[1/6]" in lines[0]
+    assert lines[-1].startswith("modes: Campbell diagram, Omega = 250 rad/s  [6/6]")
+    code, out, err = run(capsys, "modes", "--bending-fmax", "30", "--torsion-fmax", "400", "--json", "-q")
+    assert code == 0 and err == ""
+
+
+def test_identify_bogie_progress(capsys):
+    code, out, err = run(capsys, "identify-bogie", "--max-nfev", "1", "--dry-run", "--json", "-v")
+    assert code == 0 and json.loads(out)["file"] is None
+    lines = _progress_lines(err, "identify-bogie")
+    assert lines[0].startswith("identify-bogie: evaluation 1  ") and len(lines) > 14   # + the Jacobian
+    assert "max |f/f_paper - 1|" in err
+
+
+def test_identify_track_progress_over_all_tracks(capsys, monkeypatch, tmp_path):
+    """The command counts the four fits of every track in one total (the fits stubbed)."""
+    import bogietrack as bt
+
+    def fake(name, half_wheelbase=1.25, progress=None):
+        for k, w in enumerate(("vertical cushions", "lateral cushions", "vertical coupling", "lateral coupling")):
+            progress({"task": "identify-track", "key": f"{name}: {w}", "done": k + 1, "total": 4, "unit": "",
+                      "elapsed_s": 0.0})
+        if name == "hard":
+            raise KeyboardInterrupt  # stop before anything is written
+        return presets.track(f"{name}_reference"), {}, {}
+
+    monkeypatch.setattr(bt.track, "identify_track", fake)
+    code, _, err = run(capsys, "identify-track", "soft", "hard", "--out", str(tmp_path), "-v")
+    assert code == 130 and list(tmp_path.iterdir()) == []
+    lines = _progress_lines(err, "identify-track")
+    assert len(lines) == 8 and lines[0].startswith("identify-track: soft: vertical cushions  [1/8]")
+    assert lines[-1].startswith("identify-track: hard: lateral coupling  [8/8]")
+    code, _, err = run(capsys, "identify-track", "hard", "--out", str(tmp_path), "--quiet")
+    assert code == 130 and err == ""

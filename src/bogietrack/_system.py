@@ -16,7 +16,7 @@ import numpy as np
 from . import defaults
 from ._threads import limited
 from ._validation import (ParameterError, check_bool, check_choice, check_curve, check_freqs,
-                          check_number, check_options, check_parameters, check_run)
+                          check_number, check_options, check_parameters, check_progress, check_run)
 from .params import Bogie, Track
 
 __all__ = ["System"]
@@ -212,7 +212,7 @@ class System:
 
     @limited
     def modes(self, bending_f_max=defaults.BENDING_F_MAX, torsion_f_max=defaults.TORSION_F_MAX,
-              campbell=None, workers=None):
+              campbell=None, workers=None, progress=None):
         """Natural vibrations of the bogie on this track, Sec. 3.1 and 4.1 (Figs. 6, 7).
 
         Bending modes of the two wheelsets coupled through the mean vertical track
@@ -231,6 +231,9 @@ class System:
         workers : int, optional
             Processes for the Campbell diagram (``-1``: every core; default this
             process); the numbers do not depend on it.
+        progress : callable, optional
+            ``progress(event)`` after each part and each Campbell spin, see
+            :func:`bogietrack.analysis.modes_result`.
 
         Returns
         -------
@@ -240,13 +243,14 @@ class System:
 
         fb = check_number("bending_f_max", bending_f_max, low=1.0, high=2000.0, scalar=True)
         ft = check_number("torsion_f_max", torsion_f_max, low=1.0, high=5000.0, scalar=True)
+        check_progress(progress)
         cd = None
         if campbell is not None:
             cd = np.atleast_1d(check_number("campbell", campbell, low=0.0, high=1e4))
             if cd.ndim != 1 or not 1 <= cd.size <= 201:  # each spin costs a bogie eigen-solve (~4 s)
                 raise ParameterError("campbell", f"{cd.size} spins", "1 to 201 spin values (rad/s)")
         res = modes_result(self._bogie, self._track, Omega=self._Omega, f_max=fb, torsion_f_max=ft,
-                           campbell=cd, model=self.bogie_model(), workers=workers)
+                           campbell=cd, model=self.bogie_model(), workers=workers, progress=progress)
         res.meta = self.meta(analysis="modes", bending_f_max_hz=fb, torsion_f_max_hz=ft,
                              campbell_rad_per_s=None if cd is None else cd.tolist())
         return res
@@ -365,7 +369,8 @@ class System:
         return Simulation(self.modal_model(basis_f_max), **options)
 
     @limited
-    def simulate(self, t_end=defaults.T_END, basis_f_max=defaults.BASIS_F_MAX, run=None, **options):
+    def simulate(self, t_end=defaults.T_END, basis_f_max=defaults.BASIS_F_MAX, run=None, progress=None,
+                 **options):
         """Run the simulation of :meth:`simulation` from the static state to ``t_end`` (s).
 
         Parameters
@@ -377,6 +382,10 @@ class System:
         run : dict, optional
             Options of :meth:`bogietrack.analysis.Simulation.run` (``method``, ``rtol``,
             ``n_out``, ``max_step``).
+        progress : callable, optional
+            ``progress(event)`` during the integration, see
+            :meth:`bogietrack.analysis.Simulation.run` (not a setting of the run:
+            not recorded in the result).
         **options
             Model switches, see :meth:`simulation`.
 
@@ -390,6 +399,7 @@ class System:
         check_options("System.simulation", options, _SIMULATION_OPTIONS)
         # the cheap checks before the modal model is built
         check_run(t_end, **(run or {}))
+        check_progress(progress)
         self._need_track("simulate")
         check_number("basis_f_max", basis_f_max, low=1.0, high=5000.0, scalar=True)
         check_curve(options.get("curve_radius", float("inf")), options.get("cant", 0.0), self._v0,
@@ -401,7 +411,7 @@ class System:
         for name in ("parametric", "unbalance"):
             if name in options:
                 check_bool(name, options[name])
-        res = self.simulation(basis_f_max=basis_f_max, **options).run(t_end, **(run or {}))
+        res = self.simulation(basis_f_max=basis_f_max, **options).run(t_end, progress=progress, **(run or {}))
         # a described input (e.g. bogietrack.analysis.RoughnessInput) is recorded by its
         # description, so that bogietrack.rerun can rebuild it
         opts = {k: (v if isinstance(v, (int, float, str, bool, type(None))) else
@@ -419,4 +429,5 @@ def _run_defaults():
     from .analysis import Simulation
 
     return {k: p.default for k, p in inspect.signature(Simulation.run).parameters.items()
-            if p.kind is p.KEYWORD_ONLY and isinstance(p.default, (int, float, str, type(None)))}
+            if p.kind is p.KEYWORD_ONLY and isinstance(p.default, (int, float, str, type(None)))
+            and k != "progress"}

@@ -9,7 +9,8 @@ import math
 
 __all__ = ["ParameterError", "check_number", "check_int", "check_bool", "check_choice", "check_freqs",
            "check_quantity", "check_parameters", "check_options", "check_output_path", "check_output_dir",
-           "checked_function", "checked_loads", "count_check", "check_run", "check_curve", "SOLVER_METHODS"]
+           "checked_function", "checked_loads", "count_check", "check_run", "check_curve", "check_progress",
+           "SOLVER_METHODS"]
 
 #: The :func:`scipy.integrate.solve_ivp` methods a simulation accepts.
 SOLVER_METHODS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
@@ -384,6 +385,22 @@ def checked_function(name, fn, size):
         return a
 
     return g
+
+
+def check_progress(progress):
+    """Check a progress callback: ``None`` or a callable ``progress(event)``.
+
+    Parameters
+    ----------
+    progress : object
+
+    Returns
+    -------
+    callable or None
+    """
+    if progress is not None and not callable(progress):
+        raise ParameterError("progress", type(progress).__name__, "a callable progress(event), or None")
+    return progress
 
 
 def count_check(name, value, low, high):

@@ -345,11 +345,19 @@ def _cmd_identify_track(args):
 
     from ._validation import check_parameters
 
+    import time
+
     out_dir = Path(args.out) if args.out else Path.cwd()
     summary = {}
     found = {}
-    for name in args.names or list(TRACK_DATA):  # identify and check all before writing any
-        found[name] = identify_track(name, half_wheelbase=args.half_wheelbase)
+    names = args.names or list(TRACK_DATA)
+    prog, t0 = _Progress(args), time.monotonic()
+    for i, name in enumerate(names):  # identify and check all before writing any
+        def relay(e, i=i):            # one count over all tracks
+            prog({**e, "done": i * e["total"] + e["done"], "total": len(names) * e["total"],
+                  "elapsed_s": time.monotonic() - t0})
+
+        found[name] = identify_track(name, half_wheelbase=args.half_wheelbase, progress=relay)
         check_parameters(found[name][0], f"identified track {name}")
     for name, (trk, src, rep) in found.items():
         # the reference-model tracks ship as <name>_reference; <name> is the paper set (issue 10)
@@ -411,7 +419,7 @@ def _cmd_modes(args):
     if args.plot or args.campbell:
         cd = np.linspace(0.0, defaults.CAMPBELL_SPIN_MAX, args.campbell or defaults.CAMPBELL_POINTS)
     res = sysm.modes(bending_f_max=args.bending_fmax, torsion_f_max=args.torsion_fmax, campbell=cd,
-                     workers=args.workers)
+                     workers=args.workers, progress=_Progress(args))
     if args.plot:
         files = res.plot(args.plot)
     if args.save:
@@ -495,7 +503,7 @@ def _cmd_simulate(args):
             "lateral": not args.no_lateral, "kinematic_coupling": args.kinematic_coupling,
             "curve_radius": float("inf") if args.curve_radius is None else args.curve_radius}
     run = {"method": args.method, "rtol": args.rtol}
-    res = sysm.simulate(args.t_end, basis_f_max=args.basis_fmax, run=run, **opts)
+    res = sysm.simulate(args.t_end, basis_f_max=args.basis_fmax, run=run, progress=_Progress(args), **opts)
     if args.plot:
         res.plot(args.plot, t_from=max(0.0, args.t_end - 0.1))
     if args.save:
@@ -542,7 +550,7 @@ def _cmd_identify_bogie(args):
 
     bg = presets.bogie(args.bogie)
     trk = presets.track(args.track)
-    res = identify_bogie(bg, trk, Omega=args.Omega, max_nfev=args.max_nfev)
+    res = identify_bogie(bg, trk, Omega=args.Omega, max_nfev=args.max_nfev, progress=_Progress(args))
     path = None
     if not args.dry_run:
         path = Path(args.out) if args.out else Path.cwd() / f"bogie-{args.bogie}.toml"
@@ -588,15 +596,31 @@ def _cmd_rerun(args):
 
 
 class _Progress:
-    """Progress lines on stderr: on a terminal unless ``--quiet``; ``-v`` also off a terminal."""
+    """Progress lines on stderr: on a terminal unless ``--quiet``; ``-v`` also off a terminal.
 
-    def __init__(self, args):
+    Two kinds of events arrive.  The steps of a study (``sweep``, ``paper``, ``run``:
+    ``done``, ``total``, ``key``, ``skipped``, ``elapsed_s``, optionally ``row``)
+    print one line each, with the row's numbers under ``-v``.  The events of a
+    library task (``task``: ``simulate``, ``modes``, ``identify-track``,
+    ``identify-bogie``; see ``bogietrack._progress``) print one line each under
+    ``-v``, with their ``detail``; without ``-v`` at most one line every
+    ``interval`` seconds per task, besides its first and last.
+    """
+
+    def __init__(self, args, interval=2.0):
         self.verbose = getattr(args, "verbose", 0)
         self.on = not getattr(args, "quiet", False) and (sys.stderr.isatty() or self.verbose > 0)
+        self.interval = interval
+        self.last = {}
 
     def __call__(self, event):
         if not self.on:
             return
+        line = self._task_line(event) if "task" in event else self._step_line(event)
+        if line:
+            print(line, file=sys.stderr, flush=True)
+
+    def _step_line(self, event):
         n, tot = event["done"], event["total"]
         el = event["elapsed_s"]
         eta = "" if event["skipped"] or n == tot else f", ~{el / max(n, 1) * (tot - n):.0f} s left"
@@ -606,7 +630,32 @@ class _Progress:
             r = event["row"]
             line += (f"\n        Q {r['Q_min'] / 1e3:.2f}-{r['Q_max'] / 1e3:.2f} kN, torque max "
                      f"{r['torque_max']:.0f} N m, slip max {r['slip_max']:.3f}")
-        print(line, file=sys.stderr, flush=True)
+        return line
+
+    def _task_line(self, event):
+        import time
+
+        task, done, tot = event["task"], event.get("done") or 0, event.get("total")
+        last = tot is not None and done >= tot
+        now = time.monotonic()
+        if not (self.verbose or done == 0 or last or now - self.last.get(task, -1e300) >= self.interval):
+            return None
+        self.last[task] = now
+        el = float(event.get("elapsed_s", 0.0))
+        if tot is None:
+            where = ""
+        elif event.get("unit"):
+            where = f"  ({100.0 * done / tot:.0f} % of {tot:g} {event['unit']})"
+        else:
+            where = f"  [{done}/{tot}]"
+        eta = event.get("eta_s")
+        if eta is None and tot is not None and 0 < done < tot:
+            eta = el / done * (tot - done)
+        left = f", ~{eta:.0f} s left" if eta is not None and not last and done > 0 else ""
+        line = f"{task}: {event['key']}{where}  {el:.1f} s{left}"
+        if self.verbose and event.get("detail"):
+            line += f"\n        {event['detail']}"
+        return line
 
 
 def _grid(text, name):
@@ -877,6 +926,7 @@ def build_parser():
     s.add_argument("--out", metavar="DIR", help="directory for the TOML files (default: the current directory)")
     s.add_argument("--half-wheelbase", type=float, default=1.25, help="b (m) for the couplings")
     s.add_argument("--json", action="store_true", help="print JSON")
+    _add_progress_flags(s)
     s.set_defaults(func=_cmd_identify_track)
     s = sub.add_parser("modes", help="natural vibrations: bending, torsion, lateral (Sec. 3.1, Figs. 6, 7)")
     s.add_argument("--bogie", default="25ANa", help="bogie preset name or TOML file (default: 25ANa)")
@@ -900,6 +950,7 @@ def build_parser():
     s.add_argument("--json", action="store_true", help="print JSON")
     s.add_argument("--plot", metavar="DIR", help="write the Fig. 6/7-style figures and the Campbell diagram")
     s.add_argument("--save", metavar="FILE", help="write results (.json or .npz)")
+    _add_progress_flags(s)
     s.set_defaults(func=_cmd_modes)
 
     s = sub.add_parser("frf", help="frequency response to a wheel-rail force pair (3.14)-(3.17), Fig. 8")
@@ -944,6 +995,7 @@ def build_parser():
     s.add_argument("--json", action="store_true", help="print JSON (summary)")
     s.add_argument("--plot", metavar="FILE", help="write the Fig. 9-12-style figure (last 0.1 s)")
     s.add_argument("--save", metavar="FILE", help="write results (.json summary or .npz time histories)")
+    _add_progress_flags(s)
     s.set_defaults(func=_cmd_simulate)
 
     s = sub.add_parser("identify-bogie", help="identify the bogie numbers from the paper's f1-f12 and rewrite the preset")
@@ -956,6 +1008,7 @@ def build_parser():
     s.add_argument("--table", metavar="FILE", help="write the residual table (markdown), e.g. docs/bogie-identification.md")
     s.add_argument("--dry-run", action="store_true", help="do not rewrite the preset")
     s.add_argument("--json", action="store_true", help="print JSON")
+    _add_progress_flags(s)
     s.set_defaults(func=_cmd_identify_bogie)
     _add_tool_commands(sub)
     return p

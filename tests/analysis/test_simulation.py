@@ -319,3 +319,39 @@ def test_roughness_response_matches_frf_contact_force_per_roughness(modal):
     amp = math.hypot(c[0], c[1])
     ref = frf(modal, freqs=[f0], wheel="ws1/right", residual=False).contact_force_per_roughness[0]
     assert amp == pytest.approx(ref * h0, rel=1e-5)
+
+
+@pytest.mark.parametrize("kernel", ["numpy", "auto"])
+def test_run_reports_progress_by_simulated_time(kernel):
+    """Both integration paths report the simulated time (at least every 5 % of the run on the
+    numpy path, whose solver steps are short), and the numbers do not depend on the reporting."""
+    sim = bt.System(BOGIE, HARD, v0=75.6).simulation(basis_f_max=400.0)
+    events = []
+    res = sim.run(0.05, kernel=kernel, progress=events.append)
+    ref = sim.run(0.05, kernel=kernel)
+    assert np.array_equal(res.Q, ref.Q) and np.array_equal(res.r, ref.r)
+    assert [e["key"] for e in events[:2]] == ["setting up", "integrating"]
+    assert events[-1]["key"] == "finished" and events[-1]["done"] == pytest.approx(0.05)
+    assert events[-1]["rhs_evaluations"] == res.info["rhs_evaluations"] and events[-1]["success"]
+    assert all(e["task"] == "simulate" and e["total"] == 0.05 and e["unit"] == "s" for e in events)
+    done = [e["done"] for e in events]
+    assert done == sorted(done) and all(isinstance(d, float) for d in done)
+    el = [e["elapsed_s"] for e in events]
+    assert el == sorted(el)
+    ticks = events[2:-1]
+    assert ticks and all(e["key"].startswith("t = ") and 0 < e["done"] < 0.05 and e["eta_s"] >= 0
+                         for e in ticks)
+    if kernel == "numpy":       # one event per 5 % mark passed: 19 marks below the end
+        assert np.max(np.diff(done[1:])) < 0.1 * 0.05 and len(ticks) == 19
+    compiled = kernel == "auto" and sim.kernel_data() is not None
+    assert events[1]["detail"].startswith("compiled" if compiled else "numpy")
+
+
+def test_progress_must_be_callable():
+    s = bt.System(BOGIE, HARD)
+    with pytest.raises(bt.ParameterError, match="progress"):
+        s.simulate(0.01, basis_f_max=400.0, progress="yes")
+    with pytest.raises(bt.ParameterError, match="progress"):
+        s.modes(bending_f_max=30.0, progress=1)
+    assert "progress" not in bt.System(BOGIE, HARD).simulate(0.004, basis_f_max=300.0,
+                                                              progress=lambda e: None).meta["settings"]["run_defaults"]

@@ -387,3 +387,45 @@ def test_campbell_workers_equal_serial(bogie):
         assert np.max(np.abs(np.array(one["f_hz"][0]) / np.array(serial["f_hz"][k]) - 1)) < 1e-11
     with pytest.raises(ParameterError):
         bm.campbell(Om, workers=0)
+
+
+@pytest.mark.parametrize("workers", [None, 2])
+def test_campbell_reports_each_spin(bogie, workers):
+    bm = BogieModel(bogie, presets.track("hard"))
+    Om = [0.0, 60.0, 120.0, 180.0]
+    events = []
+    cd = bm.campbell(Om, f_max=60.0, workers=workers, progress=events.append)
+    assert cd == bm.campbell(Om, f_max=60.0, workers=workers)
+    assert all(e["task"] == "campbell" and e["total"] == 4 for e in events)
+    assert [e["done"] for e in events] == ([1, 2, 3, 4] if workers is None else [2, 4])
+    assert events[-1]["key"] == "Omega = 180 rad/s" or workers == 2
+    with pytest.raises(ParameterError, match="progress"):
+        bm.campbell(Om, progress=[])
+
+
+def test_modes_report_their_parts(bogie):
+    from bogietrack.analysis import modes_result
+
+    events = []
+    modes_result(bogie, presets.track("hard"), f_max=40.0, torsion_f_max=400.0, campbell=[0.0, 100.0],
+                 progress=events.append)
+    keys = [e["key"] for e in events]
+    assert keys[0].startswith("bending modes") and keys[1] == "mode shapes"
+    assert keys[2].startswith("torsion modes") and keys[3] == "lateral modes"
+    assert keys[4:] == ["Campbell diagram, Omega = 0 rad/s", "Campbell diagram, Omega = 100 rad/s"]
+    assert [e["done"] for e in events] == [1, 2, 3, 4, 5, 6] and all(e["total"] == 6 for e in events)
+
+
+def test_identify_bogie_reports_each_evaluation(bogie):
+    from bogietrack.bogie import identify_bogie
+
+    events = []
+    res = identify_bogie(bogie, presets.track("hard"), parameters=["frame.mass"], max_nfev=1,
+                         progress=events.append)
+    assert events and [e["done"] for e in events] == list(range(1, len(events) + 1))
+    assert all(e["task"] == "identify-bogie" and e["total"] is None for e in events)
+    best = [e["best_max_abs_residual_percent"] for e in events]
+    assert best == sorted(best, reverse=True)
+    assert min(e["max_abs_residual_percent"] for e in events) == best[-1]
+    again = identify_bogie(bogie, presets.track("hard"), parameters=["frame.mass"], max_nfev=1)
+    assert res["values"] == again["values"] and res["frequencies_hz"] == again["frequencies_hz"]

@@ -66,7 +66,11 @@ def test_identification_reproduces_preset():
 
     import dataclasses
 
-    trk, _, _ = identify_track("hard")
+    events = []
+    trk, _, _ = identify_track("hard", progress=events.append)
+    assert [e["key"] for e in events] == [f"hard: {w}" for w in ("vertical cushions", "lateral cushions",
+                                                                 "vertical coupling", "lateral coupling")]
+    assert [e["done"] for e in events] == [1, 2, 3, 4] and all(e["total"] == 4 for e in events)
     shipped = presets.track("hard_reference")
 
     def flat(o, path=""):

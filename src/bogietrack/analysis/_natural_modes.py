@@ -7,6 +7,7 @@ import numpy as np
 
 from ..bogie import BogieModel
 from ..defaults import PAPER_SPIN
+from .._progress import Reporter
 from .._validation import check_number
 from ..results import ModesResult
 
@@ -15,7 +16,7 @@ __all__ = ["modes_result"]
 
 def modes_result(bogie, track, *, Omega=PAPER_SPIN, f_max=250.0, torsion_f_max=1300.0,
                  campbell=None, f_max_campbell=None, bogie_name=None, track_name=None, model=None,
-                 workers=None):
+                 workers=None, progress=None):
     """Run every natural-vibration analysis of Sec. 3.1 and collect a :class:`ModesResult`.
 
     Parameters
@@ -39,24 +40,38 @@ def modes_result(bogie, track, *, Omega=PAPER_SPIN, f_max=250.0, torsion_f_max=1
     workers : int, optional
         Processes for the Campbell diagram (``-1``: every core), see
         :meth:`bogietrack.bogie.BogieModel.campbell`.
+    progress : callable, optional
+        ``progress(event)`` after each part (task ``"modes"``: bending modes, mode
+        shapes, torsion, lateral, then each spin of the Campbell diagram);
+        nothing is printed.
 
     Returns
     -------
     ModesResult
     """
     Omega = check_number("Omega", Omega, low=0.0, high=1e4)
+    spins = None if campbell is None else np.asarray(campbell, dtype=float)
+    rep = Reporter(progress, "modes", total=4 + (0 if spins is None else spins.size))
     bm = BogieModel(bogie, track) if model is None else model
     bending = bm.bending(f_max, Omega=Omega)
+    rep(f"bending modes ({len(bending)} below {f_max:g} Hz)")
     shapes = [bm.shapes(m) for m in bending]
+    rep("mode shapes")
     tw = bm.torsion(torsion_f_max, bogie=False)
     tb = bm.torsion(torsion_f_max, bogie=True)
     y = np.linspace(0.0, bm.wheelset.length, 161)
     th = np.array([bm.wheelset.torsion_shape(m.mode.vector, m.mode.omega, y)[0] for m in tw]) \
         if tw else np.zeros((0, len(y)))
+    rep(f"torsion modes ({len(tw)} of one wheelset)")
+    lt, lb = bm.lateral_track(), bm.lateral_bogie()
+    rep("lateral modes")
     cd = None
-    if campbell is not None:
-        cd = bm.campbell(np.asarray(campbell, dtype=float), f_max_campbell or f_max, workers=workers)
+    if spins is not None:
+        def spin(e):
+            rep(f"Campbell diagram, {e['key']}", 4 + e["done"])
+
+        cd = bm.campbell(spins, f_max_campbell or f_max, workers=workers,
+                         progress=spin if rep.active else None)
     return ModesResult(bogie_name or bogie.name, track_name or (track.name if track is not None else None),
-                       float(Omega), float(f_max), bending, tw, tb, bm.lateral_track(),
-                       bm.lateral_bogie(), shapes, {"y": y, "Theta": th}, cd, float(torsion_f_max),
-                       list(bm.assembly.dof_names))
+                       float(Omega), float(f_max), bending, tw, tb, lt, lb, shapes, {"y": y, "Theta": th}, cd,
+                       float(torsion_f_max), list(bm.assembly.dof_names))

@@ -49,6 +49,7 @@ Integration: :func:`scipy.integrate.solve_ivp`.
 from __future__ import annotations
 
 import math
+import time
 
 import numpy as np
 import scipy.integrate
@@ -56,6 +57,7 @@ from scipy.linalg.lapack import dposv as _dposv
 
 from ..contact import WheelRailContact, fillet_nodes, strip_kernel
 from .._faults import contact_fault
+from .._progress import Reporter
 from ..defaults import WHEELS as WHEEL_NAMES
 from .._threads import limited
 from .._validation import (ParameterError, check_bool, check_curve, check_number, check_run, checked_function,
@@ -901,7 +903,7 @@ class Simulation:
     # ------------------------------------------------------------------ run
     @limited
     def run(self, t_end, *, t_start=0.0, y0=None, n_out=None, method="RK45", rtol=1e-6,
-            atol=None, max_step=None, kernel="auto"):
+            atol=None, max_step=None, kernel="auto", progress=None):
         """Integrate (3.13) with :func:`scipy.integrate.solve_ivp`.
 
         Parameters
@@ -928,6 +930,13 @@ class Simulation:
             run compiled as well) where it applies, else the numpy reference
             :meth:`rhs` (``"auto"``, default); ``"numpy"`` forces the reference,
             ``"compiled"`` raises if the kernel does not apply.
+        progress : callable, optional
+            ``progress(event)`` with the events of :mod:`bogietrack` progress
+            (``task`` ``"simulate"``, ``done``/``total`` in simulated seconds,
+            ``elapsed_s``, ``eta_s``): once when the set-up starts, once when the
+            integration starts, each time the simulated time passes another 5 %
+            of the run, and at the end.  The check costs one comparison per
+            solver step; nothing is printed.
 
         Returns
         -------
@@ -941,6 +950,8 @@ class Simulation:
         ck = check_run(t_end, t_start, method, rtol, atol, n_out, max_step)
         t_end, t_start, method, rtol, atol, n_out = (ck[k] for k in ("t_end", "t_start", "method", "rtol",
                                                                     "atol", "n_out"))
+        rep = Reporter(progress, "simulate", total=t_end - t_start, unit="s")
+        rep("setting up", 0.0, detail=f"{self.N} modal coordinates")
         N = self.N
         y0 = self.static_state() if y0 is None else np.asarray(y0, dtype=float)
         if y0.shape != (2 * N,) or not np.all(np.isfinite(y0)):
@@ -951,7 +962,7 @@ class Simulation:
             # modal displacements of interest ~1e-6 m kg^1/2 and more; velocities ~ omega x that
             atol = np.concatenate([np.full(N, 1e-9), 1e-9 * np.maximum(self.modal.omega_m, 20.0)]) \
                 * (rtol / 1e-6)
-        finite = _FiniteEvent()
+        finite = _FiniteEvent(_Ticker(rep, t_start, t_end) if rep.active else None)
         self._nonfinite_t = None
         if not math.isfinite(float(np.sum(self.rhs(t_start, y0)))):
             # solve_ivp would start from a NaN step size and never return
@@ -970,6 +981,11 @@ class Simulation:
 
                 meth = compiled_rk45(self._kernel_refresh(self.kernel_data()), np.zeros(4),
                                      self._report_nonfinite)
+        if rep.active:
+            how = ("numpy right-hand side, " + method if fun == self.rhs else
+                   "compiled RK45 steps" if meth is not method else "compiled right-hand side, " + method)
+            rep("integrating", 0.0, detail=how)
+            finite.ticker.restart()
         sol = scipy.integrate.solve_ivp(fun, (t_start, t_end), y0, method=meth, t_eval=t_eval,
                                         rtol=rtol, atol=atol, events=finite, **kw)
         ok = sol.status == 0
@@ -994,6 +1010,11 @@ class Simulation:
             res.success, res.message = False, fault
         elif note:
             res.message = f"{res.message}; {note}"
+        if rep.active:
+            reached = float(res.t[-1]) - t_start if res.t.size else 0.0
+            rep("finished" if res.success else "stopped", reached, eta_s=0.0,
+                detail=f"{int(sol.nfev)} RHS evaluations; {res.message}", rhs_evaluations=int(sol.nfev),
+                success=bool(res.success))
         return res
 
 
@@ -1028,9 +1049,44 @@ def _newton(resid, x, tol=1e-15, iterations=60):
     return x
 
 
+class _Ticker:
+    """Progress of the integration: an event each time ``t`` passes another ``fraction`` of the run."""
+
+    def __init__(self, rep, t_start, t_end, fraction=0.05):
+        self.rep, self.t_start = rep, t_start
+        self.span = t_end - t_start
+        self.step = fraction * self.span
+        self.next = t_start + self.step
+        self.clock = time.monotonic()
+
+    def restart(self):
+        self.clock = time.monotonic()
+
+    def __call__(self, t):
+        t = float(t)
+        done = t - self.t_start
+        if done >= self.span:          # the last event comes with the result
+            self.next = math.inf
+            return
+        self.next = self.t_start + (math.floor(done / self.step + 1e-9) + 1) * self.step
+        el = time.monotonic() - self.clock
+        self.rep(f"t = {t:.4g} s", done, eta_s=el / done * (self.span - done) if done > 0 else None,
+                 t_s=t)
+
+
 class _FiniteEvent:
+    """Terminal event of a non-finite state; evaluated by solve_ivp after every step, it
+    also passes the time to the progress ticker (one comparison per step)."""
+
     terminal = True
     direction = 0
 
+    def __init__(self, ticker=None):
+        self.ticker = ticker
+        self.next = math.inf if ticker is None else ticker.next
+
     def __call__(self, t, y):
+        if t >= self.next:
+            self.ticker(t)
+            self.next = self.ticker.next
         return 1.0 if np.all(np.isfinite(y)) else -1.0

@@ -35,6 +35,7 @@ from ._characters import PAPER_CHARACTERS, PAPER_HARD_120_8, match_paper_modes
 from ._model import BogieModel
 from .._files import atomic_write_text
 from ..defaults import PAPER_SPIN
+from .._progress import Reporter
 from .._threads import limited
 from .._validation import ParameterError, check_number
 
@@ -194,7 +195,8 @@ def _residuals(logp, bogie, track, Omega, names, logp0, f_max):
 
 
 @limited
-def identify_bogie(bogie, track, *, Omega=PAPER_SPIN, parameters=None, max_nfev=60, f_max=110.0):
+def identify_bogie(bogie, track, *, Omega=PAPER_SPIN, parameters=None, max_nfev=60, f_max=110.0,
+                   progress=None):
     """Identify the bogie numbers so that the model gives the paper's f1-f12 (Sec. 4.1).
 
     Parameters
@@ -211,6 +213,12 @@ def identify_bogie(bogie, track, *, Omega=PAPER_SPIN, parameters=None, max_nfev=
         Maximum number of residual evaluations of the least-squares solver.
     f_max : float
         Upper frequency of the root search (Hz).
+    progress : callable, optional
+        ``progress(event)`` after each evaluation of the model's f1-f12 (task
+        ``"identify-bogie"``; ``total`` is ``None``: the solver's finite-difference
+        Jacobians take further evaluations beyond ``max_nfev``), with
+        ``max_abs_residual_percent`` of that evaluation and the best so far;
+        nothing is printed.
 
     Returns
     -------
@@ -230,7 +238,19 @@ def identify_bogie(bogie, track, *, Omega=PAPER_SPIN, parameters=None, max_nfev=
     lo = np.log([table[n][3] for n in names])
     hi = np.log([table[n][4] for n in names])
     x0 = np.log(start)
-    sol = least_squares(_residuals, x0, bounds=(lo, hi), x_scale=1.0, diff_step=1e-3,
+    tell = Reporter(progress, "identify-bogie")
+    lowest = [math.inf]
+
+    def residuals(logp, *args):
+        r = _residuals(logp, *args)
+        if tell.active:
+            worst = 100.0 * float(np.max(np.abs(np.expm1(r[:len(PAPER_HARD_120_8)]))))
+            lowest[0] = min(lowest[0], worst)
+            tell(f"evaluation {tell.done + 1}", detail=f"max |f/f_paper - 1| {worst:.2f} % (best {lowest[0]:.2f} %)",
+                 max_abs_residual_percent=worst, best_max_abs_residual_percent=lowest[0])
+        return r
+
+    sol = least_squares(residuals, x0, bounds=(lo, hi), x_scale=1.0, diff_step=1e-3,
                         max_nfev=int(max_nfev),
                         args=(bogie, track, Omega, names, x0, f_max))
     values = {n: float(math.exp(v)) for n, v in zip(names, sol.x)}

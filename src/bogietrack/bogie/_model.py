@@ -46,6 +46,7 @@ import scipy.linalg
 from ._assembly import TrackBlock, bogie_bending_assembly, lateral_bogie_modes
 from ..contact import static_hertz
 from ..numerics import Assembly, WWCount, find_roots
+from .._progress import Reporter
 from .._threads import limited
 from .._validation import ParameterError, check_number
 from ._characters import phase_align, characterise, describe
@@ -393,11 +394,12 @@ def _whirl_rows(block, asm, roots, md):
 
 
 @limited
-def _campbell_rows(model, Omegas, f_max, f_min):
+def _campbell_rows(model, Omegas, f_max, f_min, tick=None):
     """Rows ``[(f_hz, whirl, symmetry), ...]`` of the Campbell diagram for some spins.
 
     Module-level so that worker processes can run it; each spin after the
     first starts from the (linearly extrapolated) roots of the previous ones.
+    ``tick(Omega)`` after each spin (in this process only).
     """
     rows, hist = [], []
     for Om in Omegas:
@@ -418,6 +420,8 @@ def _campbell_rows(model, Omegas, f_max, f_min):
         row.sort()
         rows.append(row)
         hist.append((float(Om), {k: r.omega for k, (_, r) in blocks.items()}))
+        if tick is not None:
+            tick(float(Om))
     return rows
 
 
@@ -545,7 +549,8 @@ class BogieModel:
         return out
 
     @limited
-    def campbell(self, Omegas=np.linspace(0.0, 250.0, 26), f_max=250.0, f_min=None, workers=None):
+    def campbell(self, Omegas=np.linspace(0.0, 250.0, 26), f_max=250.0, f_min=None, workers=None,
+                 progress=None):
         """Campbell diagram of the bending frequencies, Omega = 0-250 rad/s.
 
         Each spin after the first starts its root search at the roots of the
@@ -562,6 +567,10 @@ class BogieModel:
             Processes to share the spins among: ``None`` or 1 computes them in
             this process, ``-1`` uses every core (``os.cpu_count()``).  The
             result does not depend on it (beyond the root tolerance).
+        progress : callable, optional
+            ``progress(event)`` after each spin (with workers: after each
+            worker's share), task ``"campbell"``, ``done``/``total`` in spins;
+            nothing is printed.
 
         Returns
         -------
@@ -575,14 +584,24 @@ class BogieModel:
             raise ParameterError("workers", workers, "a positive integer, -1 (every core) or None")
         n = 1 if workers is None else (os.cpu_count() or 1) if workers == -1 else workers
         n = max(1, min(n, len(Omegas)))
+        rep = Reporter(progress, "campbell", total=len(Omegas))
+
+        def tick(Om, spins=1):
+            rep(f"Omega = {Om:.4g} rad/s", rep.done + spins)
+
         if n == 1:
-            rows = _campbell_rows(self, Omegas, f_max, f_min)
+            rows = _campbell_rows(self, Omegas, f_max, f_min, tick if rep.active else None)
         else:
             import concurrent.futures
 
-            chunks = [list(c) for c in np.array_split(np.asarray(Omegas), n)]
+            chunks = [[float(x) for x in c] for c in np.array_split(np.asarray(Omegas), n)]
             with concurrent.futures.ProcessPoolExecutor(max_workers=n) as pool:
-                parts = pool.map(_campbell_rows, [self] * n, chunks, [f_max] * n, [f_min] * n)
+                futs = {pool.submit(_campbell_rows, self, c, f_max, f_min): k for k, c in enumerate(chunks)}
+                parts = [None] * n
+                for fut in concurrent.futures.as_completed(futs):
+                    k = futs[fut]
+                    parts[k] = fut.result()
+                    tick(chunks[k][-1], len(chunks[k]))
                 rows = [r for part in parts for r in part]
         res = {"Omega_rad_per_s": [], "f_hz": [], "whirl": [], "symmetry": []}
         for Om, row in zip(Omegas, rows):

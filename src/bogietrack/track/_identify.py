@@ -40,6 +40,7 @@ import numpy as np
 from scipy.optimize import least_squares, minimize_scalar
 
 from . import reference
+from .._progress import Reporter
 from ..params import Coupling, Cushion, LateralCushion, RailSection, Support, Track, VerticalCushion
 from ._cushion import TrackModel, symmetric_matrices, symmetric_receptance
 
@@ -448,7 +449,7 @@ def fit_coupling(track, rail, support, direction, half_wheelbase, freqs=FIT_FREQ
     return float(np.exp(sol.x)), {"rms_log_error": float(np.sqrt(sol.fun)), "band_hz": [float(freqs[0]), float(freqs[-1])]}
 
 
-def identify_track(name, half_wheelbase=1.25, freqs=FIT_FREQS):
+def identify_track(name, half_wheelbase=1.25, freqs=FIT_FREQS, progress=None):
     """Identify all cushion parameters and couplings of track ``name``.
 
     Parameters
@@ -458,6 +459,10 @@ def identify_track(name, half_wheelbase=1.25, freqs=FIT_FREQS):
         b of the bogie (m) for the couplings (25ANa: 1.25 m).
     freqs : array_like
         Fit grid (Hz).
+    progress : callable, optional
+        ``progress(event)`` after each of the four fits (vertical cushions,
+        lateral cushions, vertical and lateral coupling), task
+        ``"identify-track"``; nothing is printed.
 
     Returns
     -------
@@ -471,6 +476,7 @@ def identify_track(name, half_wheelbase=1.25, freqs=FIT_FREQS):
     if name not in TRACK_DATA:
         from .._validation import ParameterError
         raise ParameterError("track", name, f"must be one of {', '.join(TRACK_DATA)}")
+    tell = Reporter(progress, "identify-track", total=4)
     d = TRACK_DATA[name]
     rail = _rail()
     ls = 0.6
@@ -491,6 +497,9 @@ def identify_track(name, half_wheelbase=1.25, freqs=FIT_FREQS):
             for f in vals:
                 src[f"track.cushion.{key}.{f}"] = _ROLL_SRC.get(f, IDENTIFIED_TAG) \
                     if direction == "lateral" else IDENTIFIED_TAG
+        tell(f"{name}: {direction} cushions", detail="rms log|alpha| error " + ", ".join(
+            f"{p.replace('_', ' ')} {rep_pair[p]['rms_log_magnitude_error']:.3f}"
+            for p in ("over_sleeper", "between_sleepers")))
     cushion = Cushion(**sets)
     rho = rail.mass_per_length / rail.area
     k_ct = rail.G * rail.torsion_constant / (2 * half_wheelbase)
@@ -501,8 +510,10 @@ def identify_track(name, half_wheelbase=1.25, freqs=FIT_FREQS):
     del rho
     k_cy, rep_cy = fit_coupling(trk, rail, support, "vertical", half_wheelbase, freqs)
     trk = dataclasses.replace(trk, coupling=dataclasses.replace(trk.coupling, k_cy=k_cy))
+    tell(f"{name}: vertical coupling", detail=f"k_cy = {k_cy:.3e} N/m")
     k_cl, rep_cl = fit_coupling(trk, rail, support, "lateral", half_wheelbase, freqs)
     trk = dataclasses.replace(trk, coupling=dataclasses.replace(trk.coupling, k_cl=k_cl))
+    tell(f"{name}: lateral coupling", detail=f"k_cl = {k_cl:.3e} N/m")
     report["coupling"] = {"k_cy": k_cy, "k_cl": k_cl, "k_ct": k_ct, "vertical": rep_cy, "lateral": rep_cl}
     src.update({
         "track.sleeper_spacing": "[PAPER] l_s = 0.6 m, Sec. 4.3",
