@@ -184,3 +184,45 @@ def test_identify_track_progress_over_all_tracks(capsys, monkeypatch, tmp_path):
     assert lines[-1].startswith("identify-track: hard: lateral coupling  [8/8]")
     code, _, err = run(capsys, "identify-track", "hard", "--out", str(tmp_path), "--quiet")
     assert code == 130 and err == ""
+
+
+# ----------------------------------------------------------------------------- simulate: excitations
+def test_simulate_takes_the_excitation_flags_of_sweep(capsys, tmp_path):
+    import numpy as np
+
+    import bogietrack as bt
+    from bogietrack.analysis import Corrugation, RandomRoughness, WheelPolygon
+
+    base = ["simulate", "--t-end", "0.02", "--basis-fmax", "300", "--v0", "60"]
+    flags = ["--corrugation", "0.5,2e-6,right", "--polygon", "3,1e-5,0,all", "--roughness", "iso3095,4,0.05"]
+    p, q = tmp_path / "exc.npz", tmp_path / "plain.npz"
+    code, out, _ = run(capsys, *base, *flags, "--save", str(p))
+    assert code == 0 and "excitations: 3 (corrugation; polygon; random), lines at 120.0, 62.3 Hz" in out
+    assert run(capsys, *base, "--save", str(q))[0] == 0
+    res, plain = bt.load(p), bt.load(q)
+    rough = res.meta["settings"]["options"]["roughness"]
+    assert rough["excitations"] == [Corrugation(0.5, 2e-6, "right").to_dict(), WheelPolygon(3, 1e-5, 0.0, "all").to_dict(),
+                                    RandomRoughness("iso3095", seed=4, wavelength_min=0.05).to_dict()]
+    assert rough["v0_m_per_s"] == 60.0
+    assert not np.array_equal(res.Q, plain.Q)                      # the excitations act
+    same = bt.System(bt.presets.bogie("25ANa"), bt.presets.track("hard"), v0=60.0).simulate(
+        0.02, basis_f_max=300.0, run={"method": "RK45", "rtol": 1e-6},
+        roughness=bt.analysis.roughness_input(bt.System(bt.presets.bogie("25ANa"), bt.presets.track("hard"), v0=60.0),
+                                              rough["excitations"]), curve_radius=float("inf"), cant=0.0)
+    assert np.array_equal(same.Q, res.Q)                           # what the API gives with them
+    code, out, _ = run(capsys, "rerun", str(p))
+    assert code == 0 and "identical to the file (every array to the last bit): yes" in out
+
+
+@pytest.mark.parametrize("flag,value,words", [
+    ("--corrugation", "0.01,1e-6", ["--corrugation wavelength", "0.04615 m at v0 = 60 m/s"]),
+    ("--corrugation", "0.06,-1", ["--corrugation amplitude", "-1.0", "[0, 0.001]"]),
+    ("--polygon", "3,1e-5,0,ws9/left", ["--polygon wheel", "ws9/left"]),
+    ("--roughness", "iso3095", ["--roughness wavelength_min", "0.00315"]),
+    ("--roughness", "nope", ["--roughness spectrum", "nope"]),
+])
+def test_simulate_refuses_a_bad_excitation_naming_its_flag(capsys, flag, value, words):
+    code, out, err = run(capsys, "simulate", "--v0", "60", flag, value)
+    assert code == 2 and out == "" and len(err.strip().splitlines()) == 1
+    assert all(w in err for w in words), err
+    assert "np.float64" not in err

@@ -256,6 +256,7 @@ def _check_args(args):
         _check_plot("--plot", args.plot)
         _check_save("--save", args.save)
         _check_distinct(args, ("--plot", "plot"), ("--save", "save"))
+        args.roughness_input = _roughness_from_args(args)
     if c == "identify-bogie":
         from ._validation import check_output_path
 
@@ -502,6 +503,8 @@ def _cmd_simulate(args):
             "hertz": args.hertz, "creep": args.creep, "cant": args.cant,
             "lateral": not args.no_lateral, "kinematic_coupling": args.kinematic_coupling,
             "curve_radius": float("inf") if args.curve_radius is None else args.curve_radius}
+    if args.roughness_input is not None:
+        opts["roughness"] = args.roughness_input
     run = {"method": args.method, "rtol": args.rtol}
     res = sysm.simulate(args.t_end, basis_f_max=args.basis_fmax, run=run, progress=_Progress(args), **opts)
     if args.plot:
@@ -519,6 +522,12 @@ def _cmd_simulate(args):
               f"{i['unbalance_frequency_hz']:.2f} Hz), {i['n_bending_modes']} bending + "
               f"{i['n_torsion_modes']} torsion + {i['n_lateral_bogie_modes']} bogie lateral + "
               f"{i['n_lateral_track_modes']} track lateral modes, {i['rhs_evaluations']} RHS evaluations")
+        if args.roughness_input is not None:
+            rough = args.roughness_input
+            lines = ", ".join(f"{f:.1f}" for f in rough.lines_hz())
+            print(f"excitations: {len(rough.excitations)} (" + "; ".join(
+                e.to_dict()["type"] for e in rough.excitations) + ")"
+                + (f", lines at {lines} Hz" if lines else ""))
         print(res.message)
         s = res.summary()
         if s:
@@ -680,7 +689,7 @@ def _grid(text, name):
 
 
 def _excitations_from_args(args):
-    """Excitation descriptions from --corrugation, --polygon, --roughness."""
+    """Excitation descriptions from --corrugation, --polygon, --roughness; an invalid one names its option."""
     from .analysis import Corrugation, RandomRoughness, WheelPolygon
 
     exc = []
@@ -695,18 +704,24 @@ def _excitations_from_args(args):
             raise _ParameterError(name, spec, usage)
         return vals, parts[n_num:]
 
-    for spec in args.corrugation or []:
+    def made(opt, build, *a, **kw):
+        try:
+            return build(*a, **kw).to_dict()
+        except _ParameterError as e:
+            raise _ParameterError(f"{opt} {e.name}", e.value, e.allowed) from None
+
+    for spec in getattr(args, "corrugation", None) or []:
         (lam, amp), rest = nums(spec, "--corrugation", 2, "WAVELENGTH_M,AMPLITUDE_M[,left|right|both]")
-        exc.append(Corrugation(lam, amp, *rest[:1]).to_dict())
-    for spec in args.polygon or []:
+        exc.append(made("--corrugation", Corrugation, lam, amp, *rest[:1]))
+    for spec in getattr(args, "polygon", None) or []:
         parts = [p.strip() for p in spec.split(",")]
         try:
             order, amp = int(parts[0]), float(parts[1])
             phase = float(parts[2]) if len(parts) > 2 and parts[2] else 0.0
         except (ValueError, IndexError):
             raise _ParameterError("--polygon", spec, "ORDER,AMPLITUDE_M[,PHASE_RAD[,WHEEL|all]]") from None
-        exc.append(WheelPolygon(order, amp, phase, *parts[3:4]).to_dict())
-    for spec in args.roughness or []:
+        exc.append(made("--polygon", WheelPolygon, order, amp, phase, *parts[3:4]))
+    for spec in getattr(args, "roughness", None) or []:
         parts = [p.strip() for p in spec.split(",")]
         sp = parts[0]
         if sp.lower().endswith(".csv"):
@@ -723,8 +738,26 @@ def _excitations_from_args(args):
             lmax = float(parts[3]) if len(parts) > 3 and parts[3] else None
         except ValueError:
             raise _ParameterError("--roughness", spec, "SPECTRUM[,SEED[,WAVELENGTH_MIN[,WAVELENGTH_MAX]]]") from None
-        exc.append(RandomRoughness(sp, seed=seed, wavelength_min=lmin, wavelength_max=lmax).to_dict())
+        exc.append(made("--roughness", RandomRoughness, sp, seed=seed, wavelength_min=lmin, wavelength_max=lmax))
     return exc
+
+
+def _roughness_from_args(args):
+    """The excitations of ``simulate`` bound to its speed and spin (None without any): an
+    excitation line above the model's range is refused here, naming its option."""
+    exc = _excitations_from_args(args)
+    if not exc:
+        return None
+    from ._system import System
+    from .analysis import roughness_input
+
+    try:
+        return roughness_input(System(args.bogie_obj, args.track_obj, v0=args.v0), exc)
+    except _ParameterError as e:
+        opt = {"wavelength": "--corrugation", "order": "--polygon", "wavelength_min": "--roughness"}.get(e.name)
+        if opt is None:
+            raise
+        raise _ParameterError(f"{opt} {e.name}", e.value, e.allowed) from None
 
 
 def _cmd_sweep(args):
@@ -813,6 +846,15 @@ def _add_progress_flags(s):
                    help="more detail (also when stderr is not a terminal)")
 
 
+def _add_excitation_flags(s):
+    s.add_argument("--corrugation", action="append", metavar="WAVELENGTH,AMPLITUDE[,RAIL]",
+                   help="rail corrugation (m, m; rail left|right|both), repeatable")
+    s.add_argument("--polygon", action="append", metavar="ORDER,AMPLITUDE[,PHASE[,WHEEL]]",
+                   help="polygonal wheel (order, m, rad, ws1/right or all), repeatable")
+    s.add_argument("--roughness", action="append", metavar="SPECTRUM[,SEED[,LMIN[,LMAX]]]",
+                   help="random roughness: iso3095 or a CSV of wavelength_m,level_db; seed; wavelength band (m)")
+
+
 def _add_tool_commands(sub):
     """Parser entries of the commands for studies: rerun, sweep, run, config, paper."""
     s = sub.add_parser("rerun", help="re-run the analysis that wrote a result file, from the file alone")
@@ -832,12 +874,7 @@ def _add_tool_commands(sub):
     s.add_argument("--cant", nargs="+", default=["0"], help="cant values (m), default 0")
     s.add_argument("--amplitude", nargs="+", default=["1"],
                    help="factors on the excitation amplitudes (default 1)")
-    s.add_argument("--corrugation", action="append", metavar="WAVELENGTH,AMPLITUDE[,RAIL]",
-                   help="rail corrugation (m, m; rail left|right|both), repeatable")
-    s.add_argument("--polygon", action="append", metavar="ORDER,AMPLITUDE[,PHASE[,WHEEL]]",
-                   help="polygonal wheel (order, m, rad, ws1/right or all), repeatable")
-    s.add_argument("--roughness", action="append", metavar="SPECTRUM[,SEED[,LMIN[,LMAX]]]",
-                   help="random roughness: iso3095 or a CSV of wavelength_m,level_db; seed; wavelength band (m)")
+    _add_excitation_flags(s)
     s.add_argument("--t-end", type=float, default=0.3, help="simulated time per case (s), default 0.3")
     s.add_argument("--t-from", type=float, default=None, help="start of the evaluated window (s), default t_end/2")
     s.add_argument("--basis-fmax", type=float, default=defaults.BASIS_F_MAX,
@@ -990,6 +1027,7 @@ def build_parser():
                    help="vertical-longitudinal-torsional model only (no lateral subsystem, spin, flange)")
     s.add_argument("--kinematic-coupling", action="store_true",
                    help="add the wheelset yaw and the rolling-radius difference to the creepages")
+    _add_excitation_flags(s)
     s.add_argument("--method", default="RK45", help="solve_ivp method (default RK45)")
     s.add_argument("--rtol", type=float, default=1e-6, help="relative tolerance (default 1e-6)")
     s.add_argument("--json", action="store_true", help="print JSON (summary)")

@@ -167,6 +167,13 @@ PATH_DIR = st.sampled_from(["d", "new_dir", "/missing/dir", "existing.png", "", 
 GRID = st.sampled_from(["30:90:13", "30:90:0", "90:30:3", "a:b:c", "1:2", "30:90:100000", "1:1:1"])
 FILE_IN = st.sampled_from(["nope.npz", "existing.png", "bin.toml", "bad.toml", "", "d", "nope.json"])
 
+EXC = {"--corrugation": st.sampled_from(["0.06,10e-6,right", "0.06,10e-6", "x", "0,1e-6,left", "0.06,-1,both",
+                                         "0.06,1e-5,middle", "", "0.5,2e-6,left", "0.01,1e-6"]),
+       "--polygon": st.sampled_from(["20,5e-5", "20,5e-5,0,ws1/right", "0,1e-5", "a,b", "20,5e-5,0,ws9/left",
+                                     "3,1e-5,0,all", "50,1e-5"]),
+       "--roughness": st.sampled_from(["iso3095", "iso3095,1", "nope", "iso3095,1,0.01,0.1", "bin.toml",
+                                       "iso3095,x", "iso3095,2,0.1"])}
+
 SPEC = {
     "presets": {"--json": None},
     "preset": {},
@@ -190,7 +197,8 @@ SPEC = {
                  "--cant": num(0.0, 0.25), "--no-parametric": None, "--no-unbalance": None,
                  "--method": st.sampled_from(["RK45", "DOP853", "Radau", "BDF", "LSODA", "RK23", "Euler", ""]),
                  "--rtol": num(1e-10, 1e-3), "--json": None, "--plot": PATH_OUT, "--save": PATH_OUT,
-                 "-q": None, "-v": None},
+                 "-q": None, "-v": None, "--corrugation": EXC["--corrugation"], "--polygon": EXC["--polygon"],
+                 "--roughness": EXC["--roughness"]},
     "identify-bogie": {"--bogie": PRESET_B, "--track": PRESET_T, "--spin": num(-500.0, 500.0), "--max-nfev": st.one_of(st.integers(1, 10000).map(str), INT),
                        "--out": PATH_OUT, "--table": PATH_OUT, "--dry-run": None, "--json": None,
                        "-q": None, "-v": None},
@@ -205,11 +213,7 @@ SPEC = {
                                          min_size=1, max_size=2),
               "--cant": st.lists(num(0.0, 0.25), min_size=1, max_size=2),
               "--amplitude": st.lists(num(0.0, 10.0), min_size=1, max_size=2),
-              "--corrugation": st.sampled_from(["0.06,10e-6,right", "0.06,10e-6", "x", "0,1e-6,left", "0.06,-1,both",
-                                                "0.06,1e-5,middle", ""]),
-              "--polygon": st.sampled_from(["20,5e-5", "20,5e-5,0,ws1/right", "0,1e-5", "a,b", "20,5e-5,0,ws9/left"]),
-              "--roughness": st.sampled_from(["iso3095", "iso3095,1", "nope", "iso3095,1,0.01,0.1", "bin.toml",
-                                              "iso3095,x"]),
+              **EXC,
               "--t-end": num(0.0, 100.0), "--t-from": num(0.0, 100.0), "--basis-fmax": num(1.0, 5000.0),
               "--hertz": st.sampled_from(["nonlinear", "linear", "x"]),
               "--creep": st.sampled_from(["nonlinear", "linear", "none", "x"]), "--no-parametric": None,
@@ -292,6 +296,9 @@ def _sane_call(name, a, kw):
         assert kw["basis_f_max"] >= f.max() and finite(kw["basis_f_max"])
     if name == "simulate":
         assert 0 < a[1] <= 100 and 1e-10 <= kw["run"]["rtol"] <= 1e-3
+        h = kw.get("roughness")
+        assert h is None or (isinstance(h, bt.analysis.RoughnessInput) and h.excitations
+                             and all(0 < f <= 1300 for f in h.lines_hz()) and h.v0 == a[0].v0)
         R = kw.get("curve_radius", math.inf)
         assert R == math.inf or abs(R) >= 150
     if name == "modes":

@@ -374,7 +374,7 @@ class RoughnessInput:
             else:
                 lmin, _ = e.band()
                 if self.v0 / lmin > FRF_F_MAX:
-                    raise ParameterError("wavelength_min", lmin, f">= v0 / {FRF_F_MAX:g} Hz = "
+                    raise ParameterError("wavelength_min", float(lmin), f">= v0 / {FRF_F_MAX:g} Hz = "
                                          f"{self.v0 / FRF_F_MAX:.4g} m at v0 = {self.v0:g} m/s")
                 dx, prof = e.profiles()
                 self._grids.append((float(dx), prof, e.length))
