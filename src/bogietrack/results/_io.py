@@ -383,6 +383,80 @@ def check_figure_path(path):
     return p
 
 
+def legend_beside(ax, handles=None, labels=None, beside=(), fontsize=8, **kw):
+    """A legend to the right of ``ax``, outside its data area (and outside the axes in ``beside``).
+
+    Call it once the layout is fixed; :func:`save_figure` (``bbox_inches="tight"``)
+    and Jupyter's inline display widen the saved image to hold it.
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+    handles, labels : list, optional
+        Default the entries of ``ax``.
+    beside : sequence of Axes
+        Axes drawn to the right of ``ax`` (a colorbar, a twin with its own tick
+        labels): the legend goes to the right of them too.
+    fontsize : float
+        Font size (pt).
+    **kw
+        Further options of :meth:`matplotlib.axes.Axes.legend`.
+
+    Returns
+    -------
+    matplotlib.legend.Legend or None
+        None if there is nothing to list.
+    """
+    if handles is None:
+        handles, labels = ax.get_legend_handles_labels()
+    if not labels:
+        return None
+    right = 1.0
+    inv = ax.transAxes.inverted()
+    for b in beside:
+        right = max(right, float(inv.transform(b.get_tightbbox().p1)[0]))
+    return ax.legend(handles, labels, loc="upper left", bbox_to_anchor=(right + 0.02, 1.0), borderaxespad=0.0,
+                     fontsize=fontsize, **kw)
+
+
+def legend_above(fig, axes, title=None, ncol=4, fontsize=8):
+    """One legend for all ``axes``, across the top of the figure under ``title``, and the layout.
+
+    The entries of every Axes are listed once (by label); the Axes are laid out
+    (``tight_layout``) in the space below the legend, so that it covers no data.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+    axes : array of Axes
+    title : matplotlib.text.Text, optional
+        The figure's title (``fig.suptitle(...)``); the legend goes under it.
+    ncol : int
+        Columns of the legend.
+    fontsize : float
+        Font size (pt).
+
+    Returns
+    -------
+    matplotlib.legend.Legend or None
+    """
+    handles, labels = [], []
+    for a in np.ravel(axes):
+        for h, lab in zip(*a.get_legend_handles_labels()):
+            if lab not in labels:
+                handles.append(h)
+                labels.append(lab)
+    height = fig.bbox.height
+    top = 1.0 if title is None else float(title.get_window_extent().y0) / height - 0.005
+    leg = None
+    if labels:
+        leg = fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, top),
+                         ncol=min(ncol, len(labels)), fontsize=fontsize, frameon=False)
+        top -= float(leg.get_window_extent().height) / height + 0.005
+    fig.tight_layout(rect=(0.0, 0.0, 1.0, top))
+    return leg
+
+
 def save_figure(fig, path, dpi=120):
     """Write a figure atomically (temporary file, then rename).
 

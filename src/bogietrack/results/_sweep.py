@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .._validation import ParameterError
-from ._io import Result
+from ._io import Result, legend_beside
 
 __all__ = ["SweepResult", "SWEEP_COLUMNS"]
 
@@ -110,10 +110,11 @@ class SweepResult(Result):
         ax, bx = axes[0, 0], axes[1, 0]
         ls = self.cases[idx[0]]["sleeper_hz"] / v[0] if v[0] else 0.0
         r0 = v[0] / self.cases[idx[0]]["Omega"]
+        cbar = None
         if self.cfr.size and len(idx) > 1:
             img = np.log10(np.maximum(self.cfr[idx], 1e-30))
             mesh = ax.pcolormesh(v, self.freqs, img.T, shading="nearest", cmap="Greys", alpha=0.8)
-            fig.colorbar(mesh, ax=ax, label="log10 |Q/r| (N/m)", pad=0.01)
+            cbar = fig.colorbar(mesh, ax=ax, label="log10 |Q/r| (N/m)", pad=0.01)
         for k, i in enumerate(idx):
             p = self.peaks_hz[i]
             ax.plot([self.cases[i]["v0"]] * len(p), p, "k.", ms=4, label="FRF peaks" if k == 0 else None)
@@ -124,7 +125,6 @@ class SweepResult(Result):
         ax.set_yscale("log")
         ax.set(xlabel="train speed v0 (m/s)", ylabel="frequency (Hz)", ylim=tuple(f_range),
                title=f"resonance map, {track} track (FRF at {self.frf_wheel})")
-        ax.legend(fontsize=8, loc="lower right", framealpha=0.9)
         qa = np.array([self.cases[i]["Q_amplitude"] for i in idx]) / 1e3
         ta = np.array([self.cases[i]["torque_amplitude"] for i in idx])
         bx.plot(v, qa, "C0o-", label="Q amplitude (kN)")
@@ -133,10 +133,12 @@ class SweepResult(Result):
         cx = bx.twinx()
         cx.plot(v, ta, "C3s--", label="torque amplitude (N m)")
         cx.set_ylabel("torque amplitude (N m)")
-        h1, l1 = bx.get_legend_handles_labels()
-        h2, l2 = cx.get_legend_handles_labels()
-        bx.legend(h1 + h2, l1 + l2, fontsize=8, loc="best", framealpha=0.9)
         pad = 0.02 * (v.max() - v.min()) if v.size > 1 else 1.0
         for a in (ax, bx):
             a.set_xlim(v.min() - pad, v.max() + pad)
         fig.tight_layout()
+        # legends to the right, outside the map (and its colour bar) and the amplitude axes
+        legend_beside(ax, beside=(cbar.ax,) if cbar is not None else ())
+        h1, l1 = bx.get_legend_handles_labels()
+        h2, l2 = cx.get_legend_handles_labels()
+        legend_beside(bx, h1 + h2, l1 + l2, beside=(cx,))

@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._io import Result
+from ._io import Result, legend_above
 
 __all__ = ["TrackResult", "TracksComparison"]
 
@@ -112,9 +112,7 @@ class TrackResult(Result):
             ax[1, j].set_ylabel("phase (deg)")
             ax[1, j].set_xlabel("frequency (Hz)")
             ax[1, j].set_ylim(-185, 5)
-        ax[0, 0].legend(fontsize=8)
-        ax[0, 1].legend(fontsize=7)
-        fig.tight_layout()
+        legend_above(fig, ax, ncol=3)
 
 
 @dataclass
@@ -186,5 +184,4 @@ class TracksComparison(Result):
             ax[1, j].set_ylabel("phase (deg)")
             ax[1, j].set_xlabel("frequency (Hz)")
             ax[1, j].set_ylim(-185, 5)
-        ax[0, 0].legend(fontsize=7)
-        fig.tight_layout()
+        legend_above(fig, ax, ncol=3)

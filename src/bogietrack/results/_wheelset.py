@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from ._io import Result
+from ._io import Result, legend_beside
 
 __all__ = ["WheelsetModesResult"]
 
@@ -48,5 +48,5 @@ class WheelsetModesResult(Result):
         ax.set_xlabel("natural frequency (Hz)")
         ax.set_yticks([])
         ax.set_title(f"single wheelset of {self.bogie}, {self.modes['support']}", fontsize=9)
-        ax.legend(loc="upper right")
         fig.tight_layout()
+        legend_beside(ax)
