@@ -16,7 +16,7 @@ import numpy as np
 
 from ..bogie import PAPER_HARD_120_8, match_paper_modes
 from .._validation import ParameterError
-from ._io import Result, check_figure_path, save_figure
+from ._io import Result, check_figure_path, legend_beside, save_figure
 
 __all__ = ["ModesResult", "plot_bending_modes", "plot_torsion_modes",
            "plot_campbell"]
@@ -186,6 +186,12 @@ def _new(fig, size):
     return fig
 
 
+#: Font sizes (pt) of the bending-mode panels at the figure's own (saved) size.
+_CAPTION_PT, _PANEL_TITLE_PT, _TITLE_PT = 8.0, 9.0, 10.0
+_PANEL_W, _PLOT_H = 3.3, 1.5          # inches per panel: width, height of the drawing
+_EM = 0.56                            # average character width of the caption font (em), with a margin
+
+
 def plot_bending_modes(result, modes=None, ncols=4, fig=None):
     """Fig. 6-style figure: vertical and horizontal projections of both wheelsets
     joined to the frame corners, one panel per bending mode.
@@ -195,6 +201,11 @@ def plot_bending_modes(result, modes=None, ncols=4, fig=None):
     the axle-box ends of each projection to the points of the frame corners
     (``z_L, z_R`` in the vertical, ``x_L, x_R`` in the horizontal projection).
     Complex (Omega != 0) shapes: each projection in its phase of largest real part.
+
+    The figure is sized to its panels (3.3 in wide each, the rows as tall as their
+    longest caption needs) so that the captions are set in 8 pt at the saved size
+    (25 modes in 4 columns: 13.4 x 17.3 in) and no caption reaches into another
+    panel.
 
     Parameters
     ----------
@@ -211,14 +222,34 @@ def plot_bending_modes(result, modes=None, ncols=4, fig=None):
     matplotlib.figure.Figure
     """
     idx = list(range(len(result.bending))) if modes is None else list(modes)
+    ncols = int(ncols)
+    if ncols < 1:
+        raise ParameterError("ncols", ncols, "a number of panels per row >= 1")
     n = max(1, len(idx))
+    ncols = min(ncols, n)
     nrows = int(math.ceil(n / ncols))
-    fig = _new(fig, (3.2 * ncols, 2.6 * nrows))
-    axes = fig.subplots(nrows, ncols, squeeze=False)
-    for ax in axes.ravel():
+    wrap = int((_PANEL_W - 0.2) * 72 / (_EM * _CAPTION_PT))
+    captions = [textwrap.fill(result.bending[i].description, wrap) for i in idx]
+    lines = max([c.count("\n") + 1 for c in captions] or [1])
+    title_h = 1.5 * _PANEL_TITLE_PT / 72
+    cap_h = 1.25 * lines * _CAPTION_PT / 72 + 0.15
+    row_h = title_h + _PLOT_H + cap_h
+    width = ncols * _PANEL_W + 0.2
+    where = f"on the {result.track} track" if result.track else "without track"
+    head = [f"Bending eigenmodes, {result.bogie} {where}, Omega = {result.Omega:g} rad/s",
+            "red/blue: wheelset 1 U/W, green/black: wheelset 2 U/W"]
+    one = "; ".join(head)
+    head = one if len(one) * _EM * _TITLE_PT / 72 < width - 0.3 else "\n".join(
+        textwrap.fill(h, int((width - 0.3) * 72 / (_EM * _TITLE_PT))) for h in head)
+    head_h = 1.3 * (head.count("\n") + 1) * _TITLE_PT / 72 + 0.25
+    height = nrows * row_h + head_h + 0.1
+    fig = _new(fig, (width, height))
+    for p, (i, cap) in enumerate(zip(idx, captions)):
+        r, c = divmod(p, ncols)
+        left = 0.1 + c * _PANEL_W + 0.1
+        bottom = height - head_h - r * row_h - title_h - _PLOT_H
+        ax = fig.add_axes((left / width, bottom / height, (_PANEL_W - 0.2) / width, _PLOT_H / height))
         ax.set_axis_off()
-    for p, i in enumerate(idx):
-        ax = axes.ravel()[p]
         s, m = result.shapes[i], result.bending[i]
         fr = s["frame"]
         # Omega != 0: u and w whirl in quadrature; each projection is shown in its own
@@ -235,26 +266,21 @@ def plot_bending_modes(result, modes=None, ncols=4, fig=None):
         L = y[-1]
         for k in keys:
             base = 1.0 if k.endswith("1") else -1.0
-            c = _COLORS[k]
-            ax.plot(y, base + 0.8 * real[k] / scale, color=c, lw=1.2)
-            left, right = ("z_L", "z_R") if k[0] == "U" else ("x_L", "x_R")
-            for yend, ck, ye, iend in ((0.0, left, -0.15 * L, 0), (L, right, 1.15 * L, -1)):
+            col = _COLORS[k]
+            ax.plot(y, base + 0.8 * real[k] / scale, color=col, lw=1.2)
+            left_c, right_c = ("z_L", "z_R") if k[0] == "U" else ("x_L", "x_R")
+            for yend, ck, ye, iend in ((0.0, left_c, -0.15 * L, 0), (L, right_c, 1.15 * L, -1)):
                 yc = base + 0.8 * corners[ck] / scale
-                ax.plot([yend, ye], [base + 0.8 * real[k][iend] / scale, yc], color=c, lw=0.8)
-                ax.plot([ye], [yc], "o", color=c, ms=2.5)
+                ax.plot([yend, ye], [base + 0.8 * real[k][iend] / scale, yc], color=col, lw=0.8)
+                ax.plot([ye], [yc], "o", color=col, ms=2.5)
         ax.axhline(1.0, color="0.85", lw=0.5, zorder=0)
         ax.axhline(-1.0, color="0.85", lw=0.5, zorder=0)
         ax.set_xlim(-0.25 * L, 1.25 * L)
         ax.set_ylim(-2.0, 2.0)
-        ax.set_title(f"f{i + 1} = {m.f_hz:.3f} Hz", fontsize=8)
-        ax.text(0.5, -0.02, textwrap.fill(m.description, 48), transform=ax.transAxes,
-                ha="center", va="top", fontsize=5.5)
-    where = f"on the {result.track} track" if result.track else "without track"
-    fig.suptitle(f"Bending eigenmodes, {result.bogie} {where}, "
-                 f"Omega = {result.Omega:g} rad/s (red/blue: wheelset 1 U/W, green/black: wheelset 2 U/W)",
-                 fontsize=9)
-    fig.subplots_adjust(left=0.02, right=0.98, top=1 - 0.9 / fig.get_figheight(), bottom=0.04,
-                        wspace=0.1, hspace=0.75)
+        ax.set_title(f"f{i + 1} = {m.f_hz:.3f} Hz", fontsize=_PANEL_TITLE_PT)
+        ax.text(0.5, -0.02, cap, transform=ax.transAxes, ha="center", va="top", fontsize=_CAPTION_PT,
+                linespacing=1.1)
+    fig.suptitle(head, fontsize=_TITLE_PT, y=1.0 - 0.1 / height, va="top")
     return fig
 
 
@@ -323,8 +349,8 @@ def plot_campbell(campbell, fig=None, ax=None):
             ax.plot(Om, f, m, color=c, ms=3, label=lab)
     ax.set_xlabel("Omega (rad/s)")
     ax.set_ylabel("natural frequency (Hz)")
-    ax.set_title("Campbell diagram of the bending modes (forward ^ / backward v whirl)")
-    ax.legend(loc="upper left", fontsize=8)
+    ax.set_title("Campbell diagram of the bending modes (forward ^ / backward v whirl)", fontsize=10)
     ax.grid(alpha=0.3)
     fig.tight_layout()
+    legend_beside(ax, title="whirl")
     return fig
