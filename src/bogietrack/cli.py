@@ -224,6 +224,10 @@ def _check_args(args):
             _refuse("--output", args.output, "only with --plot")
         if args.output is None:
             args.output = "wheel"
+        if args.log_f is not None and not args.plot:
+            _refuse("--log-f" if args.log_f else "--no-log-f", args.log_f, "only with --plot")
+        if args.log_f is None:
+            args.log_f = True
         if args.output not in outs:
             _refuse("--output", args.output, f"one of {', '.join(outs)}")
         if args.arrays and not args.json:
@@ -466,7 +470,7 @@ def _cmd_frf(args):
 
                 fig = Figure(figsize=res.panels[2])
                 fig.subplots()
-            res.plot(fig.axes[0], output=args.output)
+            res.plot(fig.axes[0], output=args.output, log_f=args.log_f)
     if args.plot:
         from .results import save_figure
 
@@ -1001,6 +1005,8 @@ def build_parser():
     s.add_argument("--basis-fmax", type=float, default=defaults.BASIS_F_MAX,
                    help=f"upper end of the modal basis (Hz), default {defaults.BASIS_F_MAX:g}")
     s.add_argument("--output", default=None, help="with --plot: wheel (default), rail, relative or contact_force")
+    s.add_argument("--log-f", action=argparse.BooleanOptionalAction, default=None,
+                   help="with --plot: logarithmic frequency axis (default), --no-log-f for a linear one as in Fig. 8")
     s.add_argument("--json", action="store_true", help="print JSON (peaks and info)")
     s.add_argument("--arrays", action="store_true", help="with --json: also the frequency and |alpha| arrays")
     s.add_argument("--plot", metavar="FILE", help="write the Fig. 8-style figure")

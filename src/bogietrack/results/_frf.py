@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .._validation import ParameterError
-from ._io import Result
+from ._io import Result, legend_beside
 
 __all__ = ["FRFResult"]
 
@@ -66,13 +66,24 @@ class FRFResult(Result):
         arrays.update({f"alpha_{k}": v for k, v in self.receptance.items()})
         return arrays
 
-    def _draw(self, fig, axes, output="wheel", label=None, log_frequency=True):
+    def title(self):
+        """The figure title: the excited wheel, the speed and the spin."""
+        side = {"ws1": "leading", "ws2": "trailing"}
+        ws, wh = self.wheel.split("/")
+        v0, Om = self.info.get("v0_m_per_s"), self.info.get("Omega_rad_per_s")
+        return (f"FRF, unit force pair at {self.wheel} ({side.get(ws, ws)} wheelset, {wh} wheel)"
+                + ("" if v0 is None else f", v0 = {v0:g} m/s")
+                + ("" if Om is None else f", Omega = {Om:.4g} rad/s"))
+
+    def _draw(self, fig, axes, output="wheel", label=None, log_f=True):
         """Magnitude of one receptance against frequency (Fig. 8 style).
 
         ``output``: ``"wheel"``, ``"rail"``, ``"relative"`` or ``"contact_force"``;
-        ``label``: legend entry (default the track name); ``log_frequency``: a
-        logarithmic frequency axis (the peaks lie in 0-250 Hz of 0-1300 Hz).
-        Pass the same Axes to several results to overlay tracks.
+        ``label``: legend entry (default the track name); ``log_f``: a logarithmic
+        frequency axis (default; the peaks lie in 0-250 Hz of 0-1300 Hz), False for
+        a linear one as in the paper's Fig. 8.  The title names the excited wheel,
+        the speed and the spin; the legend is to the right of the axes.  Pass the
+        same Axes to several results to overlay tracks.
         """
         ax = axes[0, 0]
         if output == "contact_force":
@@ -81,13 +92,16 @@ class FRFResult(Result):
             y, unit = np.abs(self.receptance[output]), f"|alpha_{output}| (m/N)"
         else:
             raise ParameterError("output", output, "wheel, rail, relative or contact_force")
+        if not isinstance(log_f, (bool, np.bool_)):
+            raise ParameterError("log_f", log_f, "True (logarithmic frequency axis) or False (linear)")
         ax.semilogy(self.freqs, y, label=label or self.track)
-        if log_frequency and np.all(self.freqs > 0):
+        if log_f and np.all(self.freqs > 0):
             ax.set_xscale("log")
-        v0 = self.info.get("v0_m_per_s")
-        ax.set_title(f"FRF, unit force pair at {self.wheel}" + ("" if v0 is None else f", v0 = {v0:g} m/s"),
-                     fontsize=10)
+        else:
+            ax.set_xscale("linear")
+        ax.set_title(self.title(), fontsize=10)
         ax.set_xlabel("frequency (Hz)")
         ax.set_ylabel(unit)
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend()
+        fig.tight_layout()
+        legend_beside(ax)
