@@ -258,6 +258,20 @@ def _check_args(args):
             _refuse("--method", args.method, f"one of {', '.join(SOLVER_METHODS)}")
         _num("--rtol", args.rtol, 1e-10, 1e-3)
         _check_plot("--plot", args.plot)
+        for opt, v in (("--t-from", args.t_from), ("--t-to", args.t_to)):
+            if v is not None and not args.plot:
+                _refuse(opt, v, "only with --plot (the window of the figure; the printed summary is the "
+                        "second half of the run)")
+        _num("--t-from", args.t_from, 0.0, args.t_end, high_open=True)
+        lo = 0.0 if args.t_from is None else args.t_from
+        _num("--t-to", args.t_to, lo, args.t_end, low_open=True)
+        if args.t_from is not None or args.t_to is not None:
+            n = max(2, int(round(args.t_end / 1e-4)) + 1)   # the output times of Simulation.run
+            dt = args.t_end / (n - 1)
+            hi = args.t_end if args.t_to is None else args.t_to
+            if hi - lo < 2 * dt:
+                _refuse("--t-to" if args.t_to is not None else "--t-from", hi if args.t_to is not None else lo,
+                        f"a window of at least {2 * dt:.3g} s (two output times, one every {dt:.3g} s)")
         _check_save("--save", args.save)
         _check_distinct(args, ("--plot", "plot"), ("--save", "save"))
         args.roughness_input = _roughness_from_args(args)
@@ -512,7 +526,7 @@ def _cmd_simulate(args):
     run = {"method": args.method, "rtol": args.rtol}
     res = sysm.simulate(args.t_end, basis_f_max=args.basis_fmax, run=run, progress=_Progress(args), **opts)
     if args.plot:
-        res.plot(args.plot, t_from=max(0.0, args.t_end - 0.1))
+        res.plot(args.plot, t_from=args.t_from, t_to=args.t_to)
     if args.save:
         res.save(args.save)
     if args.json:
@@ -550,6 +564,9 @@ def _cmd_simulate(args):
                              f"{(s['Fy']['mean'][k] + s['F_flange']['mean'][k]) / 1e3:6.2f} kN"
                              f"  flange {100 * s['flange']['fraction'][k]:3.0f} %")
                 print(line)
+            df = s["Q"]["resolution_hz"]
+            print(f"spectral lines of Q (Hz, rounded to the resolution {df:.3g} Hz): " + "; ".join(
+                f"{lab} " + ", ".join(f"{f:g}" for f in fs) for lab, fs in zip(labels, s["Q"]["dominant_hz"])))
         if args.plot:
             print(f"figure written to {args.plot}")
     if not res.success:
@@ -1037,7 +1054,12 @@ def build_parser():
     s.add_argument("--method", default="RK45", help="solve_ivp method (default RK45)")
     s.add_argument("--rtol", type=float, default=1e-6, help="relative tolerance (default 1e-6)")
     s.add_argument("--json", action="store_true", help="print JSON (summary)")
-    s.add_argument("--plot", metavar="FILE", help="write the Fig. 9-12-style figure (last 0.1 s)")
+    s.add_argument("--plot", metavar="FILE", help="write the Fig. 9-12-style figure (the whole run, or the "
+                   "window --t-from/--t-to)")
+    s.add_argument("--t-from", type=float, default=None, metavar="T",
+                   help="with --plot: start of the plotted window (s), default 0")
+    s.add_argument("--t-to", type=float, default=None, metavar="T",
+                   help="with --plot: end of the plotted window (s), default --t-end")
     s.add_argument("--save", metavar="FILE", help="write results (.json summary or .npz time histories)")
     _add_progress_flags(s)
     s.set_defaults(func=_cmd_simulate)

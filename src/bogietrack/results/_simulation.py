@@ -6,10 +6,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .._validation import ParameterError
+from .._validation import ParameterError, check_number
 from ..defaults import WHEELS
 from ..numerics import peak_indices
-from ._io import Result
+from ._io import Result, legend_above
 
 __all__ = ["SimulationResult"]
 
@@ -140,9 +140,12 @@ class SimulationResult(Result):
         Returns
         -------
         dict
-            ``{"Q": {"mean", "amplitude", "max", "min", "amplitude_percent", "dominant_hz"},
-            "torque": ...}``
-            per wheel; amplitude = (max - min) / 2.
+            ``{"Q": {"mean", "amplitude", "max", "min", "amplitude_percent", "dominant_hz",
+            "resolution_hz"}, "torque": ...}``
+            per wheel; amplitude = (max - min) / 2; ``dominant_hz``: the three
+            largest spectral peaks, each rounded to the frequency resolution
+            ``resolution_hz`` = 1/T of the window (to its leading digit: a 3.3 Hz
+            resolution gives whole hertz, 16.7 Hz tens of hertz).
         """
         if self.t.size < 4:
             return {}
@@ -158,8 +161,10 @@ class SimulationResult(Result):
                 continue
             amp = 0.5 * (x.max(axis=1) - x.min(axis=1))
             mean = x.mean(axis=1)
+            df = _spectral_resolution(self.t[m])
             d = {"mean": mean, "amplitude": amp, "max": x.max(axis=1), "min": x.min(axis=1),
-                 "dominant_hz": [_dominant(self.t[m], xi) for xi in x]}
+                 "dominant_hz": [[_round_to_resolution(f, df) for f in _dominant(self.t[m], xi)] for xi in x],
+                 "resolution_hz": df}
             if name == "Q":
                 # undefined (None in JSON) for a wheel whose mean load is 0 (off the rail)
                 d["amplitude_percent"] = np.divide(100.0 * amp, mean, out=np.full_like(amp, np.nan),
@@ -176,13 +181,27 @@ class SimulationResult(Result):
         return {k: getattr(self, k) for k in ("t", "Q", "Fx", "slip", "torque", "u", "w", "r") + _LATERAL
                 if getattr(self, k, None) is not None}
 
-    def _draw(self, fig, ax, wheels=None, t_from=None):
+    def title(self):
+        """The figure title: bogie, track, straight track or curve (R0, cant), speed and spin."""
+        i = self.info
+        R = i.get("curve_radius_m")
+        if R is None:
+            where = "straight track"
+        else:
+            where = f"curve R0 = {abs(R):g} m ({'left' if R > 0 else 'right'}), cant {i.get('cant_m', 0.0):g} m"
+        return (f"{i.get('bogie', '')} on the {i.get('track', '')} track, {where}, "
+                f"v0 = {i.get('v0_m_per_s', 0):g} m/s, Omega = {i.get('Omega_rad_per_s', 0):.4g} rad/s")
+
+    def _draw(self, fig, ax, wheels=None, t_from=None, t_to=None):
         """Fig. 9-12-style figure: contact force, torque, slip, orbit, lateral force and offset.
 
         ``wheels``: wheel indices (0-3); default the right wheels of both wheelsets
         on straight track (as Figs. 9, 10), all four wheels on a curve (left and
         right, as Figs. 11, 12).  Line style per wheelset (ws1 solid, ws2 dashed),
-        colour per side (left blue, right red).  ``t_from``: plot from this time (s).
+        colour per side (left blue, right red).  ``t_from``, ``t_to``: the plotted
+        window (s), default the whole run.  The title names the track, straight or
+        the curve's radius and cant, the speed and the spin; one legend for all
+        panels, above them.
         """
         if wheels is None:
             wheels = (1, 3) if self.info.get("curve_radius_m") is None else (0, 1, 2, 3)
@@ -190,7 +209,7 @@ class SimulationResult(Result):
             if k not in (0, 1, 2, 3):
                 raise ParameterError("wheels", wheels, "indices 0-3")
         lateral = self.Fy is not None and self.info.get("lateral", False)
-        m = self.window(self.t[0] if t_from is None else t_from)
+        m = self.plot_window(t_from, t_to)
         t = self.t[m]
         for k in wheels:
             kw = {"ls": "-" if k < 2 else "--", "color": "tab:blue" if k % 2 == 0 else "tab:red",
@@ -202,23 +221,80 @@ class SimulationResult(Result):
             if lateral:
                 ax[2, 0].plot(t, (self.Fy[k, m] + self.F_flange[k, m]) / 1e3, **kw)
                 ax[2, 1].plot(t, 1e3 * self.dy[k, m], **kw)
-        ax[0, 0].axhline(self.info.get("static_wheel_load_n", 0.0) / 1e3, color="k", lw=0.8, ls=":")
+        ax[0, 0].axhline(self.info.get("static_wheel_load_n", 0.0) / 1e3, color="k", lw=0.8, ls=":",
+                         label="static wheel load")
         ax[0, 0].set(xlabel="t (s)", ylabel="Q (kN)", title="vertical contact force")
         ax[0, 1].set(xlabel="t (s)", ylabel="torque (N m)", title="axle torque wheel-disk")
         ax[1, 0].set(xlabel="t (s)", ylabel="slip / full slip", title="resultant tangential slip")
-        ax[1, 1].set(xlabel="w (um)", ylabel="u (um, down)", title="wheel-centre orbit")
+        ax[1, 1].set(xlabel="w (\u00b5m)", ylabel="u (\u00b5m, down)", title="wheel-centre orbit")
         ax[1, 1].invert_yaxis()
         if lateral:
             ax[2, 0].set(xlabel="t (s)", ylabel="F_y + flange (kN)", title="lateral force on the wheel")
             ax[2, 1].set(xlabel="t (s)", ylabel="Delta y (mm)", title="lateral wheel-rail offset")
         for a in ax.flat:
             a.grid(True, alpha=0.3)
-            a.legend(fontsize=8)
-        where = "" if self.info.get("curve_radius_m") is None else \
-            f", R0 = {self.info['curve_radius_m']:g} m, cant {self.info.get('cant_m', 0):g} m"
-        fig.suptitle(f"{self.info.get('bogie', '')} on the {self.info.get('track', '')} track, "
-                     f"v0 = {self.info.get('v0_m_per_s', 0):g} m/s{where}")
-        fig.tight_layout()
+        title = fig.suptitle(self.title(), fontsize=11)
+        legend_above(fig, ax, title=title, ncol=5)
+
+    def plot_window(self, t_from=None, t_to=None):
+        """Index mask of the plotted window ``t_from <= t <= t_to`` (default the whole run).
+
+        Parameters
+        ----------
+        t_from, t_to : float, optional
+            Start and end of the window (s), within the run.
+
+        Returns
+        -------
+        numpy.ndarray of bool
+        """
+        t0, t1 = (float(self.t[0]), float(self.t[-1])) if self.t.size else (0.0, 0.0)
+        a = t0 if t_from is None else check_number("t_from", t_from, low=t0, high=t1, scalar=True)
+        b = t1 if t_to is None else check_number("t_to", t_to, low=t0, high=t1, scalar=True)
+        if not b > a:
+            raise ParameterError("t_to", b, f"> t_from = {a:g} s (a window of the run {t0:g}-{t1:g} s)")
+        m = (self.t >= a) & (self.t <= b)
+        if m.sum() < 2:
+            raise ParameterError("t_to", b, f"a window with at least two output times (t_from = {a:g} s; "
+                                 f"output every {(t1 - t0) / max(self.t.size - 1, 1):.3g} s)")
+        return m
+
+
+def _spectral_resolution(t):
+    """Frequency resolution 1/T (Hz) of the spectrum of samples at the times ``t``: the bin
+    spacing ``1 / (n dt)`` of the discrete Fourier transform (None for fewer than 2 samples).
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        Equally spaced times (s).
+
+    Returns
+    -------
+    float or None
+    """
+    if t.size < 2:
+        return None
+    return 1.0 / (t.size * float(np.mean(np.diff(t))))
+
+
+def _round_to_resolution(f, df):
+    """A spectral line ``f`` rounded to the leading digit of its resolution ``df`` (Hz).
+
+    Parameters
+    ----------
+    f : float
+    df : float or None
+        Resolution (Hz); None leaves ``f`` as it is.
+
+    Returns
+    -------
+    float
+    """
+    if df is None or not df > 0:
+        return float(f)
+    digits = -int(np.floor(np.log10(df)))
+    return float(round(float(f), digits))
 
 
 def _dominant(t, x, n=3):

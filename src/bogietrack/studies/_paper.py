@@ -258,8 +258,8 @@ def paper_report(out, level="quick", progress=None):
             figs[n]["rows"].append(_row(q, pv, v, unit))
         if s:
             figs[n]["rows"].append(_row("spectral lines of Q, ws1 right", None,
-                                        ", ".join(f"{f:.0f}" for f in s["Q"]["dominant_hz"][1]), "Hz",
-                                        f"resolution {1.0 / max(t_end - t_from, 1e-9):.0f} Hz"))
+                                        ", ".join(f"{f:g}" for f in s["Q"]["dominant_hz"][1]), "Hz",
+                                        f"rounded to the resolution {s['Q']['resolution_hz']:.3g} Hz"))
         figs[n]["rows"].append(_row("integration reached t_end", True, bool(res.success)))
         figs[n]["notes"].append(f"simulated {t_end:g} s, evaluated from {t_from:g} s; modal basis "
                                 f"{cfg['basis_f_max']:g} Hz; model and its limits: docs/simulation.md.")
