@@ -87,10 +87,13 @@ def test_legends_lie_outside_every_data_area(figures, name):
     fig = figures[name]
     legends = _legends(fig)
     assert legends, f"{name} has no legend"
+    fb = fig.bbox
     for leg in legends:
         lb = leg.get_window_extent()
         for ax in fig.axes:
             assert not _overlap(lb, ax.get_window_extent()), (name, [t.get_text() for t in leg.get_texts()])
+        # inside the figure: a plain savefig (without bbox_inches="tight") keeps it
+        assert fb.x0 - 0.5 <= lb.x0 and lb.x1 <= fb.x1 + 0.5 and fb.y0 - 0.5 <= lb.y0 and lb.y1 <= fb.y1 + 0.5, name
 
 
 @pytest.mark.parametrize("name", ["track_receptance", "tracks", "modes/bending", "modes/torsion", "modes/campbell",
@@ -117,12 +120,19 @@ def test_simulation_titles_name_track_speed_curve_and_cant(figures, results):
     curve = _title(figures["simulation_curve"])
     assert "hard track, curve R0 = 4000 m (right), cant 0.06 m, v0 = 60 m/s" in curve
     assert results["simulation_curve"].title() in curve
+    for name in ("simulation", "simulation_curve"):
+        fig = figures[name]
+        for t in fig.texts:
+            tb = t.get_window_extent()
+            assert fig.bbox.x0 <= tb.x0 and tb.x1 <= fig.bbox.x1, "title cut off"
 
 
 def test_frf_title_names_the_excited_wheel_speed_and_spin(figures, results):
     ax = figures["frf"].axes[0]
-    assert ax.get_title() == ("FRF, unit force pair at ws1/right (leading wheelset, right wheel), v0 = 55.6 m/s, "
-                              "Omega = 120.9 rad/s")
+    assert ax.get_title() == ("FRF, unit force pair at ws1/right (leading wheelset, right wheel)\n"
+                              "v0 = 55.6 m/s, Omega = 120.9 rad/s")
+    tb = ax.title.get_window_extent()
+    assert figures["frf"].bbox.x0 <= tb.x0 and tb.x1 <= figures["frf"].bbox.x1   # not cut off
     assert ax.get_xscale() == "log"
     r = results["frf"]
     assert r.plot(_path(), log_f=False).axes[0].get_xscale() == "linear"

@@ -67,13 +67,13 @@ class FRFResult(Result):
         return arrays
 
     def title(self):
-        """The figure title: the excited wheel, the speed and the spin."""
+        """The figure title: the excited wheel (first line), the speed and the spin (second line)."""
         side = {"ws1": "leading", "ws2": "trailing"}
         ws, wh = self.wheel.split("/")
         v0, Om = self.info.get("v0_m_per_s"), self.info.get("Omega_rad_per_s")
+        run = ([] if v0 is None else [f"v0 = {v0:g} m/s"]) + ([] if Om is None else [f"Omega = {Om:.4g} rad/s"])
         return (f"FRF, unit force pair at {self.wheel} ({side.get(ws, ws)} wheelset, {wh} wheel)"
-                + ("" if v0 is None else f", v0 = {v0:g} m/s")
-                + ("" if Om is None else f", Omega = {Om:.4g} rad/s"))
+                + ("\n" + ", ".join(run) if run else ""))
 
     def _draw(self, fig, axes, output="wheel", label=None, log_f=True):
         """Magnitude of one receptance against frequency (Fig. 8 style).
@@ -103,5 +103,4 @@ class FRFResult(Result):
         ax.set_xlabel("frequency (Hz)")
         ax.set_ylabel(unit)
         ax.grid(True, which="both", alpha=0.3)
-        fig.tight_layout()
-        legend_beside(ax)
+        legend_beside(fig, [(ax, None, None, ())])

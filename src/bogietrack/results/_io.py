@@ -383,40 +383,48 @@ def check_figure_path(path):
     return p
 
 
-def legend_beside(ax, handles=None, labels=None, beside=(), fontsize=8, **kw):
-    """A legend to the right of ``ax``, outside its data area (and outside the axes in ``beside``).
+def legend_beside(fig, entries, fontsize=8):
+    """Legends to the right of their Axes, outside every data area, and the layout that fits them.
 
-    Call it once the layout is fixed; :func:`save_figure` (``bbox_inches="tight"``)
-    and Jupyter's inline display widen the saved image to hold it.
+    Each legend goes to the right of its Axes and of the Axes drawn beside it (a
+    colour bar, a twin with its own tick labels); the figure is then laid out
+    (``tight_layout``) so that the legends lie inside it, and the legends are
+    placed again for the new layout (twice), so that a plain ``savefig`` keeps
+    them as well as :func:`save_figure` and Jupyter's inline display.
 
     Parameters
     ----------
-    ax : matplotlib Axes
-    handles, labels : list, optional
-        Default the entries of ``ax``.
-    beside : sequence of Axes
-        Axes drawn to the right of ``ax`` (a colorbar, a twin with its own tick
-        labels): the legend goes to the right of them too.
+    fig : matplotlib.figure.Figure
+    entries : sequence of (Axes, handles, labels, beside)
+        ``handles``, ``labels`` None for the Axes' own entries; ``beside`` a
+        sequence of Axes to the right of it.
     fontsize : float
         Font size (pt).
-    **kw
-        Further options of :meth:`matplotlib.axes.Axes.legend`.
 
     Returns
     -------
-    matplotlib.legend.Legend or None
-        None if there is nothing to list.
+    list of matplotlib.legend.Legend
     """
-    if handles is None:
-        handles, labels = ax.get_legend_handles_labels()
-    if not labels:
-        return None
-    right = 1.0
-    inv = ax.transAxes.inverted()
-    for b in beside:
-        right = max(right, float(inv.transform(b.get_tightbbox().p1)[0]))
-    return ax.legend(handles, labels, loc="upper left", bbox_to_anchor=(right + 0.02, 1.0), borderaxespad=0.0,
-                     fontsize=fontsize, **kw)
+    placed = []
+    for ax, handles, labels, beside in entries:
+        if handles is None:
+            handles, labels = ax.get_legend_handles_labels()
+        if labels:
+            leg = ax.legend(handles, labels, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0,
+                            fontsize=fontsize)
+            placed.append((leg, ax, tuple(beside)))
+
+    def anchor():
+        for leg, ax, beside in placed:
+            inv = ax.transAxes.inverted()
+            right = max([1.0] + [float(inv.transform(b.get_tightbbox().p1)[0]) for b in beside])
+            leg.set_bbox_to_anchor((right + 0.02, 1.0), transform=ax.transAxes)
+
+    anchor()
+    for _ in range(2):
+        fig.tight_layout()
+        anchor()
+    return [leg for leg, _, _ in placed]
 
 
 def legend_above(fig, axes, title=None, ncol=4, fontsize=8):

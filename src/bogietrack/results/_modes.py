@@ -351,6 +351,5 @@ def plot_campbell(campbell, fig=None, ax=None):
     ax.set_ylabel("natural frequency (Hz)")
     ax.set_title("Campbell diagram of the bending modes (forward ^ / backward v whirl)", fontsize=10)
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    legend_beside(ax, title="whirl")
+    legend_beside(fig, [(ax, None, None, ())])
     return fig

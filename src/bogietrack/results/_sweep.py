@@ -136,9 +136,8 @@ class SweepResult(Result):
         pad = 0.02 * (v.max() - v.min()) if v.size > 1 else 1.0
         for a in (ax, bx):
             a.set_xlim(v.min() - pad, v.max() + pad)
-        fig.tight_layout()
         # legends to the right, outside the map (and its colour bar) and the amplitude axes
-        legend_beside(ax, beside=(cbar.ax,) if cbar is not None else ())
         h1, l1 = bx.get_legend_handles_labels()
         h2, l2 = cx.get_legend_handles_labels()
-        legend_beside(bx, h1 + h2, l1 + l2, beside=(cx,))
+        legend_beside(fig, [(ax, None, None, (cbar.ax,) if cbar is not None else ()),
+                            (bx, h1 + h2, l1 + l2, (cx,))])

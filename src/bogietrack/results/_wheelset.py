@@ -48,5 +48,4 @@ class WheelsetModesResult(Result):
         ax.set_xlabel("natural frequency (Hz)")
         ax.set_yticks([])
         ax.set_title(f"single wheelset of {self.bogie}, {self.modes['support']}", fontsize=9)
-        fig.tight_layout()
-        legend_beside(ax)
+        legend_beside(fig, [(ax, None, None, ())])

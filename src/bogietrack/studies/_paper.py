@@ -220,8 +220,7 @@ def paper_report(out, level="quick", progress=None):
                                     sum(1 for p_ in peaks if p_ > 250.0), "",
                                     "paper: all resonance peaks lie in 0-250 Hz; peaks of prominence >= 5 % of the maximum"))
         keep(8, r, f"fig08_frf_{name}")
-    ax.set_xscale("log")
-    ax.set_title(f"FRF at {defaults.FRF_WHEEL}, v0 = {defaults.V0:g} m/s")
+    # the FRF's own title (excited wheel, v0, Omega), logarithmic frequency axis, legend beside
     save_figure(fig, out / "figures" / "fig08.png")
     figs[8]["figure"] = out / "figures" / "fig08.png"
     tick("frf")
