@@ -306,7 +306,7 @@ def test_identify_track_checks_everything_before_writing(capsys, in_tmp, monkeyp
     good = bt.presets.track("soft")
     calls = []
 
-    def fake(name, half_wheelbase):
+    def fake(name, half_wheelbase, progress=None):
         calls.append(name)
         trk = good if name == "soft" else dataclasses.replace(
             good, coupling=dataclasses.replace(good.coupling, k_cy=-5.0))
