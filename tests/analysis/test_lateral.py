@@ -455,6 +455,22 @@ def test_paper_straight_75_slip_within_30_percent():
     assert np.max(res.slip[:, m]) == pytest.approx(0.13, rel=0.3)
 
 
+@pytest.mark.parametrize("track,v0", [("soft", 58.2), ("hard", 75.6)])
+def test_paper_straight_slip_double_unbalance_line_predominant(track, v0):
+    """Figs. 9, 10: 2 Omega / 2 pi the predominant line of the slip beside Omega / 2 pi and v0 / l_s.
+
+    Holds for the translational resultant (longitudinal and lateral parts, spin left out:
+    the magnitude of a creepage oscillating at Omega has its fundamental at 2 Omega);
+    docs/model.md, "Resultant slip".
+    """
+    s = bt.System(BOGIE, bt.presets.track(track), v0=v0)
+    res = s.simulate(0.6)
+    assert res.success
+    f_om = s.Omega / (2 * math.pi)
+    lines = res.line_amplitudes("slip_translational", [f_om, 2 * f_om, v0 / 0.6], t_from=0.3)
+    assert np.all(lines[:, 1] > 2.0 * lines[:, 0]) and np.all(lines[:, 1] > 2.0 * lines[:, 2]), lines
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("v0,R,cant,torque", [(75.6, 4000.0, 0.06, 750.0), (49.2, 1800.0, 0.08, 1500.0)])
 def test_paper_curve_static_torque_within_25_percent(v0, R, cant, torque):

@@ -41,7 +41,8 @@ class SimulationResult(Result):
         Modal coordinates (velocities are not kept).
     slip_x, slip_y, slip_spin : numpy.ndarray (4, nt)
         Parts of ``slip``: longitudinal ``|F_lin,x|``, lateral ``|F_lin,y(nu_y)|`` and
-        spin ``|F_lin,y(nu_0z)|`` over ``3 mu Q``.
+        spin ``|F_lin,y(nu_0z)|`` over ``3 mu Q``.  Their translational resultant
+        (spin left out) is :attr:`slip_translational`.
     Fy : numpy.ndarray (4, nt)
         Lateral creep force on the wheel (N, along +y, spin part included).
     Mz : numpy.ndarray (4, nt)
@@ -89,6 +90,59 @@ class SimulationResult(Result):
     meta: dict = field(default_factory=dict)
 
     kind = "simulation"
+
+    @property
+    def slip_translational(self):
+        """Resultant of the longitudinal and lateral slips without the spin part (4, nt).
+
+        ``hypot(slip_x, slip_y)``: the second reading of the paper's "resultant
+        tangential slip" (docs/model.md, "Resultant slip"); ``None`` without the
+        lateral outputs.
+        """
+        if self.slip_x is None or self.slip_y is None:
+            return None
+        return np.hypot(self.slip_x, self.slip_y)
+
+    def line_amplitudes(self, name, frequencies, t_from=None):
+        """Amplitudes of spectral lines of a history, by least squares.
+
+        The window's samples are fitted with a constant plus a cosine and a sine
+        at each given frequency (exact for a sum of those lines, whatever the
+        sampling and the window length; no leakage between well-separated lines).
+
+        Parameters
+        ----------
+        name : str
+            A history of the result: ``"Q"``, ``"torque"``, ``"slip"``,
+            ``"slip_translational"``, ``"slip_x"``, ``"Fy"``, ...
+        frequencies : sequence of float
+            Line frequencies (Hz), e.g. ``[Omega / 2 pi, 2 Omega / 2 pi, v0 / l_s]``,
+            positive and distinct.
+        t_from : float, optional
+            Start of the window (s), default the second half of the run.
+
+        Returns
+        -------
+        numpy.ndarray (4, n_frequencies)
+            Amplitude (half the peak-to-peak of each fitted sinusoid) per wheel, in
+            the history's unit.
+        """
+        x = getattr(self, name, None) if isinstance(name, str) else None
+        if x is None or np.ndim(x) != 2 or name in ("t", "r", "flange"):
+            raise ParameterError("name", name, "a per-wheel history of the result, e.g. 'Q', 'slip'")
+        f = np.atleast_1d(np.asarray(frequencies, dtype=float))
+        if f.ndim != 1 or f.size == 0 or not np.all(np.isfinite(f)) or np.any(f <= 0) \
+                or np.unique(f).size != f.size:
+            raise ParameterError("frequencies", frequencies, "positive, finite, distinct frequencies (Hz)")
+        t0 = self.t[0] + 0.5 * (self.t[-1] - self.t[0]) if t_from is None else float(t_from)
+        m = self.window(t0)
+        t = self.t[m]
+        if t.size < 2 * f.size + 2:
+            raise ParameterError("t_from", t_from, f"a window with more than {2 * f.size + 1} output times")
+        a = 2 * np.pi * f[None, :] * (t - t[0])[:, None]
+        A = np.hstack([np.ones((t.size, 1)), np.cos(a), np.sin(a)])
+        c = np.linalg.lstsq(A, np.asarray(x, dtype=float)[:, m].T, rcond=None)[0]
+        return np.hypot(c[1:1 + f.size], c[1 + f.size:]).T
 
     @property
     def panels(self):
@@ -149,7 +203,7 @@ class SimulationResult(Result):
         t0 = self.t[0] + 0.5 * (self.t[-1] - self.t[0]) if t_from is None else t_from
         m = self.window(t0)
         out = {}
-        for name in ("Q", "torque", "slip", "u", "w", "Fx") + _LATERAL:
+        for name in ("Q", "torque", "slip", "u", "w", "Fx") + _LATERAL + ("slip_translational",):
             if getattr(self, name, None) is None:
                 continue
             x = getattr(self, name)[:, m]
