@@ -85,3 +85,12 @@ def test_report_numbers_come_from_the_model(report):
     assert soft[1] == "8.2e+07" and abs(float(soft[2]) / 0.82e8 - 1) < 0.01
     f1 = next(r for r in p.rows["table6"] if r[0] == "f1")
     assert abs(float(f1[2]) - 4.441) < 0.01
+
+
+@pytest.mark.parametrize("n", [9, 10])
+def test_straight_track_slip_line_rows(report, n):
+    """Figs. 9, 10: the predominant slip line in both readings of the resultant slip."""
+    out, p = report
+    rows = [r for r in p.rows[f"table{n}"] if r[0].startswith("predominant slip line")]
+    assert len(rows) == 2 and all(r[1] == "2 Omega/2pi" for r in rows)
+    assert all(r[2] in ("Omega/2pi", "2 Omega/2pi", "v0/l_s") for r in rows)

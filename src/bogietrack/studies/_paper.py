@@ -233,12 +233,19 @@ def paper_report(out, level="quick", progress=None):
             ("torque amplitude, ws1 right", 200.0, ("torque", "amplitude", 1), "N m")],
         10: [("Q amplitude, ws1 right (% of the mean)", 38.0, ("Q", "amplitude_percent", 1), "%"),
              ("Q amplitude, ws2 right (% of the mean)", 18.0, ("Q", "amplitude_percent", 3), "%"),
-             ("torque amplitude, ws1 right", 400.0, ("torque", "amplitude", 1), "N m")],
+             ("torque amplitude, ws1 right", 400.0, ("torque", "amplitude", 1), "N m"),
+             ("resultant slip max, ws1 right", 0.13, ("slip", "max", 1), ""),
+             ("resultant slip mean, ws1 right", 0.075, ("slip", "mean", 1), "")],
         11: [("static torque, ws1 right (|mean|)", 750.0, ("torque", "mean", 1), "N m"),
-             ("static torque, ws1 left (|mean|)", 750.0, ("torque", "mean", 0), "N m")],
+             ("static torque, ws1 left (|mean|)", 750.0, ("torque", "mean", 0), "N m"),
+             ("resultant slip max, ws1 right (outer wheel)", 0.25, ("slip", "max", 1), ""),
+             ("resultant slip max, ws1 left (inner wheel)", None, ("slip", "max", 0), "")],
         12: [("static torque, ws1 right (|mean|)", 1500.0, ("torque", "mean", 1), "N m"),
-             ("static torque, ws1 left (|mean|)", 1500.0, ("torque", "mean", 0), "N m")],
+             ("static torque, ws1 left (|mean|)", 1500.0, ("torque", "mean", 0), "N m"),
+             ("resultant slip max, ws1 right (outer wheel)", 0.45, ("slip", "max", 1), ""),
+             ("resultant slip max, ws1 left (inner wheel)", None, ("slip", "max", 0), "")],
     }
+    line_names = ("Omega/2pi", "2 Omega/2pi", "v0/l_s")
     lines = {9: (97.0, 20.14), 10: (126.0, 26.0), 11: (126.0, 26.0), 12: (82.0, None)}
     for n, (track, v0, R0, cant) in _SIMS.items():
         sysm = system(track, v0)
@@ -260,6 +267,16 @@ def paper_report(out, level="quick", progress=None):
             figs[n]["rows"].append(_row("spectral lines of Q, ws1 right", None,
                                         ", ".join(f"{f:.0f}" for f in s["Q"]["dominant_hz"][1]), "Hz",
                                         f"resolution {1.0 / max(t_end - t_from, 1e-9):.0f} Hz"))
+        if n in (9, 10) and s and res.slip_translational is not None and res.window(t_from).sum() > 16:
+            f_om = i["unbalance_frequency_hz"]
+            for name, label in (("slip_translational", "translational resultant"),
+                                ("slip", "Kalker's resultant, with spin")):
+                amp = res.line_amplitudes(name, [f_om, 2 * f_om, i["sleeper_frequency_hz"]],
+                                          t_from=t_from)[1]
+                figs[n]["rows"].append(_row(f"predominant slip line, ws1 right ({label})", "2 Omega/2pi",
+                                            line_names[int(np.argmax(amp))], "",
+                                            "of Omega/2pi, 2 Omega/2pi, v0/l_s: " + ", ".join(
+                                                f"{a:.4f}" for a in amp) + "; docs/model.md, 'Resultant slip'"))
         figs[n]["rows"].append(_row("integration reached t_end", True, bool(res.success)))
         figs[n]["notes"].append(f"simulated {t_end:g} s, evaluated from {t_from:g} s; modal basis "
                                 f"{cfg['basis_f_max']:g} Hz; model and its limits: docs/simulation.md.")
