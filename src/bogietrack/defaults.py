@@ -23,9 +23,13 @@ TORSION_F_MAX = 1300.0
 #: needs (docs/model.md, "Modal basis").
 BASIS_F_MAX = 2000.0
 
-#: FRF frequency grid (Hz): FRF_F_MIN, FRF_F_MIN + FRF_DF, ..., FRF_F_MAX (Fig. 8).
+# FRF frequency grid (Hz): FRF_F_MIN, FRF_F_MIN + FRF_DF, ..., FRF_F_MAX (Fig. 8).
+#: Lowest frequency of the FRF grid (Hz); the grid is FRF_F_MIN, FRF_F_MIN + FRF_DF,
+#: ..., FRF_F_MAX (Fig. 8).
 FRF_F_MIN = 1.0
+#: Highest frequency of the FRF grid (Hz), the paper's 1300 Hz.
 FRF_F_MAX = 1300.0
+#: Step of the FRF grid (Hz).
 FRF_DF = 1.0
 
 #: The four wheels, in the order of every per-wheel array: wheelset 1 (leading)
@@ -38,16 +42,21 @@ WHEEL_RINGS = {"ws1/left": "ws1/wheel0", "ws1/right": "ws1/wheel1",
 #: Excited wheel of the FRF (Sec. 4.2): the right wheel of the leading wheelset.
 FRF_WHEEL = "ws1/right"
 
-#: Campbell diagram: spin from 0 to CAMPBELL_SPIN_MAX (rad/s) in CAMPBELL_POINTS points.
+# Campbell diagram: spin from 0 to CAMPBELL_SPIN_MAX (rad/s) in CAMPBELL_POINTS points.
+#: Highest spin of the Campbell diagram (rad/s).
 CAMPBELL_SPIN_MAX = 250.0
+#: Number of spins of the Campbell diagram, from 0 to :data:`CAMPBELL_SPIN_MAX`.
 CAMPBELL_POINTS = 11
 
 #: End time of a simulation (s) when none is given.
 T_END = 0.5
 
-#: Track receptance grid (Hz), Figs. 2, 3, 5.
+# Track receptance grid (Hz), Figs. 2, 3, 5.
+#: Lowest frequency of the track receptance grid (Hz), Figs. 2, 3, 5.
 RECEPTANCE_F_MIN = 2.0
+#: Highest frequency of the track receptance grid (Hz).
 RECEPTANCE_F_MAX = 1300.0
+#: Number of points of the track receptance grid, from RECEPTANCE_F_MIN to RECEPTANCE_F_MAX.
 RECEPTANCE_POINTS = 650
 
 #: Wheelset spin (rad/s) of the paper's natural frequencies f1-f12 (Sec. 4.1, hard

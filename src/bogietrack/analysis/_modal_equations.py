@@ -55,7 +55,8 @@ __all__ = ["ModalModel", "creep_damping_coefficient", "discrete_damping", "RAIL_
 
 #: Wheel rings of the four wheels, in the order of :data:`bogietrack.defaults.WHEELS`.
 WHEELS = tuple(WHEEL_RINGS.values())
-# rail contact DOF under each wheel (track z downwards, like the wheel u of (3.4)_5)
+#: Rail contact coordinate of the track under each wheel ring (``{ring: "track/z3s_c"}``,
+#: track z downwards like the wheel u of (3.4)_5).
 RAIL_UNDER = {"ws1/wheel0": "track/z3L_1", "ws1/wheel1": "track/z3R_1",
               "ws2/wheel0": "track/z3L_2", "ws2/wheel1": "track/z3R_2"}
 

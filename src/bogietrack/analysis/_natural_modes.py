@@ -16,7 +16,7 @@ __all__ = ["modes_result"]
 def modes_result(bogie, track, *, Omega=PAPER_SPIN, f_max=250.0, torsion_f_max=1300.0,
                  campbell=None, f_max_campbell=None, bogie_name=None, track_name=None, model=None,
                  workers=None):
-    """Run every natural-vibration analysis of Sec. 3.1 and collect a :class:`ModesResult`.
+    """Run every natural-vibration analysis of Sec. 3.1 and collect a :class:`bogietrack.results.ModesResult`.
 
     Parameters
     ----------

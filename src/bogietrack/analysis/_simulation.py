@@ -85,7 +85,7 @@ class Simulation:
     unbalance : bool
         Static unbalances of the rings.
     roughness : callable, optional
-        ``h(t) -> array (4,)`` (m) per wheel (order of :data:`bogietrack.analysis.WHEELS`),
+        ``h(t) -> array (4,)`` (m) per wheel (order of :data:`bogietrack.defaults.WHEELS`),
         e.g. a polygonal wheel or corrugation.
     force : callable, optional
         ``f(t) -> dict {ref: N}`` external loads on physical DOFs.
@@ -581,7 +581,7 @@ class Simulation:
         Returns
         -------
         dict
-            Arrays of 4 (wheel order of :data:`bogietrack.analysis.WHEELS`): ``Q,
+            Arrays of 4 (wheel order of :data:`bogietrack.defaults.WHEELS`): ``Q,
             delta, xi, eta, phi`` (creepages of Sec. 3), ``Fx, Fy`` (creep forces on
             the wheel, N), ``Mz`` (spin moment, N m), ``F_flange`` (flange force on
             the wheel along +y, N), ``flange`` (bool, contact in the fillet),
@@ -916,7 +916,7 @@ class Simulation:
         n_out : int, optional
             Number of output times (default one per 0.1 ms).
         method : str
-            A :func:`solve_ivp` method (explicit ``"RK45"``, ``"DOP853"`` or implicit
+            A :func:`scipy.integrate.solve_ivp` method (explicit ``"RK45"``, ``"DOP853"`` or implicit
             ``"Radau"``, ``"BDF"``, ``"LSODA"``).
         rtol, atol : float, optional
             Tolerances (``atol`` default ``1e-9 rtol`` scaled per coordinate).

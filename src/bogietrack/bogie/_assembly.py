@@ -41,6 +41,9 @@ from .._validation import ParameterError, check_number
 __all__ = ["TrackBlock", "frame_attachment", "suspension_matrix", "track_attachment", "bogie_bending_assembly",
            "lateral_bogie_modes", "FRAME_DOFS", "LATERAL_BOGIE_NAMES", "lateral_bogie_matrices"]
 
+#: The five frame coordinates of the bending problem: vertical ``z``, longitudinal ``x``,
+#: roll, pitch and yaw (module docstring); the last rows of :func:`frame_attachment`
+#: and :func:`suspension_matrix`.
 FRAME_DOFS = ("z", "x", "roll", "pitch", "yaw")
 
 

@@ -41,6 +41,8 @@ from .._validation import ParameterError, check_number
 __all__ = ["PARAMETERS", "IDENTIFIED_TAG", "apply_parameters", "paper_mode_frequencies",
            "identify_bogie", "write_preset", "residual_table", "get_parameter", "set_parameter"]
 
+#: Start of the ``source`` text of every number :func:`identify_bogie` writes into the
+#: bogie preset (marks the number as identified to the paper's f1-f12).
 IDENTIFIED_TAG = "[ID] bogietrack identify-bogie (src/bogietrack/bogie/_identify.py)"
 
 #: Identified parameters: (key path, unit, start, low, high, reason for start and bounds).

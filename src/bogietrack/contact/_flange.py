@@ -174,7 +174,7 @@ def flange_force(normal_stiffness, dy, dy0, cone_angle, a_p, b_p):
     Returns
     -------
     ndarray
-        Force magnitude (N), >= -k_C delta^3 |u| / 3 (the printed ``k_A`` is very
+        Force magnitude (N), ``>= -k_C delta^3 |u| / 3`` (the printed ``k_A`` is very
         slightly negative at the entry).
     """
     dy0 = check_number("dy0", dy0, high=0.0, high_open=True)

@@ -61,9 +61,9 @@ TABLE_G = np.round(np.arange(1, 11) / 10.0, 12)
 #: Tabulated Poisson ratios.
 TABLE_NU = np.array([0.0, 0.25, 0.5])
 
-# Kalker (1990), Table E3.  Shape (coefficient, nu, g): coefficient order
-# C11, C22, C23, C33; nu order 0, 0.25, 0.5; g = 0.1 ... 1.0.
-# Branch a <= b (g = a/b).
+#: Kalker (1990), Table E3, branch a <= b (g = a/b).  Shape (coefficient, nu, g):
+#: coefficient order C11, C22, C23, C33; nu order 0, 0.25, 0.5 (:data:`TABLE_NU`);
+#: g = 0.1 ... 1.0 (:data:`TABLE_G`).
 TABLE_A_LT_B = np.array([
     [  # C11
         [2.51, 2.59, 2.68, 2.78, 2.88, 2.98, 3.09, 3.19, 3.29, 3.40],
@@ -87,7 +87,8 @@ TABLE_A_LT_B = np.array([
     ],
 ])
 
-# Branch a >= b (g = b/a), g = 0.1 ... 1.0 (Kalker prints it from b/a = 1 down).
+#: Kalker (1990), Table E3, branch a >= b (g = b/a), g = 0.1 ... 1.0 (Kalker prints it
+#: from b/a = 1 down); shape and order as :data:`TABLE_A_LT_B`.
 TABLE_A_GT_B = np.array([
     [  # C11
         [10.7, 6.96, 5.57, 4.84, 4.37, 4.06, 3.82, 3.65, 3.51, 3.40],
@@ -194,7 +195,7 @@ def kalker_coefficients(a_over_b, nu):
     three tabulated ratios applied to :math:`1/C` (Kalker's LINROL).  For
     :math:`g < 0.1` Kalker's asymptotes; for :math:`C_{33}` with
     :math:`a/b > 10` a linear continuation of the table (see
-    :func:`_asymptote_a_gt_b`).  At ``a/b = 1`` both branches coincide.
+    ``_asymptote_a_gt_b`` in the source).  At ``a/b = 1`` both branches coincide.
     """
     r = check_number("a_over_b", a_over_b, low=0.0, low_open=True)
     n = check_number("nu", nu, low=0.0, high=0.5)

@@ -251,7 +251,7 @@ class WheelRailContact:
         """Saturated creep forces ``(Fx, Fy, Mz, sigma)`` (vectorised); zero forces if ``Q <= 0``.
 
         A single finiteness test guards the hot path; a NaN/inf input raises
-        :class:`ParameterError` naming the argument.  With the ``"strip"`` law, up
+        :class:`bogietrack.ParameterError` naming the argument.  With the ``"strip"`` law, up
         to 8 contacts given as 1-D arrays of equal length (the bogie's wheels) are
         evaluated in float arithmetic, where numpy's per-call overhead would
         dominate, or by the compiled kernel of :mod:`bogietrack.contact` when the

@@ -41,7 +41,7 @@ class SweepResult(Result):
     freqs : numpy.ndarray
         FRF frequencies (Hz).
     cfr : numpy.ndarray (n_cases, n_freqs)
-        ``|Q/r|`` (N/m) of each case (force pair at :attr:`frf_wheel`).
+        ``|Q/r|`` (N/m) of each case (force pair at the wheel ``frf_wheel``).
     peaks_hz : list of list
         FRF peaks of ``|Q/r|`` per case.
     frf_wheel : str

@@ -30,6 +30,8 @@ __all__ = ["FIG8_FREQS", "FIG8_OUTPUT", "SIM_CASES", "CONTRAST_RANGE", "PARAMS",
            "track_from_vector", "identify_fig8", "identify", "q_estimate", "modes_checks",
            "exact_pinned_pinned", "simulation_checks", "IDENTIFIED_TAG"]
 
+#: Start of the ``source`` text of every track number ``scripts/identify_paper.py``
+#: writes (identified to the paper's Fig. 8 and Figs. 9-10).
 IDENTIFIED_TAG = ("[ID] python scripts/identify_paper.py (src/bogietrack/studies/_identify_paper.py), "
                   "fitted to the paper's Fig. 8 statements and Figs. 9-10 amplitudes")
 
@@ -76,6 +78,8 @@ RANGES = {
     "d3": {t: (1.5e3, 1.1e5) for t in ("soft", "hard", "very_hard")},
     "k_cy": {t: (2.4e6, 3.9e7) for t in ("soft", "hard", "very_hard")},
 }
+#: The identified cushion parameters, in the order of the vector of
+#: :func:`unpack_parameters` and :func:`track_from_vector` (keys of :data:`RANGES`).
 PARAMS = ("m1", "m2", "m3", "k2", "f_pp", "d1", "d2", "d3", "k_cy")
 
 

@@ -38,8 +38,14 @@ __all__ = [
     "lateral_cushion_matrices", "TrackModel", "symmetric_matrices", "symmetric_receptance",
 ]
 
+#: Coordinates of one vertical cushion, in the order of (3.5): bodies 3, 2, 1 of the
+#: left rail, then 1, 2, 3 of the right rail.
 VERTICAL_NAMES = ("z3L", "z2L", "z1L", "z1R", "z2R", "z3R")
+#: Coordinates of one lateral cushion, in the order of (3.6)_1: rail roll 4 and bodies
+#: 3, 2 of the left rail, the sleeper 1, bodies 2, 3 and roll 4 of the right rail.
 LATERAL_NAMES = ("y4L", "y3L", "y2L", "y1", "y2R", "y3R", "y4R")
+#: The 26 track coordinates ``name_c`` (cushion ``c`` = 1, 2): vertical cushion 1, vertical
+#: cushion 2, lateral cushion 1, lateral cushion 2 -- the rows of :meth:`TrackModel.matrices`.
 DOF_NAMES = tuple(
     [f"{n}_{c}" for c in (1, 2) for n in VERTICAL_NAMES]
     + [f"{n}_{c}" for c in (1, 2) for n in LATERAL_NAMES]
@@ -198,7 +204,7 @@ def lateral_cushion_matrices(c: LateralCushion, s0: float):
 
 # --------------------------------------------------------------------------- model
 class TrackModel:
-    """The 26-DOF parametric track of (3.3) built from a :class:`Track`.
+    """The 26-DOF parametric track of (3.3) built from a :class:`bogietrack.params.Track`.
 
     Parameters
     ----------

@@ -47,6 +47,8 @@ __all__ = ["TRACK_DATA", "RAIL_UIC60", "base_support", "identify_track", "fit_cu
            "FIT_FREQS", "IDENTIFIED_TAG", "fit_cushion_pair", "BOUNDS",
            "peak_modal_energies"]
 
+#: Start of the ``source`` text of every number :func:`identify_track` writes into a
+#: ``*_reference`` track preset (marks the number as identified, not measured).
 IDENTIFIED_TAG = "[ID] bogietrack identify-track (src/bogietrack/track/_identify.py), fitted to the reference model"
 
 #: UIC60 (60E1) rail, with sources.

@@ -20,7 +20,7 @@ locking, exact statics), consistent mass; frequency-independent matrices, so
 the model is a plain FE model checked by mesh refinement (frequency error
 O(h^2), hence ``DEFAULT_ELEMENTS_PER_BAY = 32``).  The semi-infinite periodic
 track beyond a bay boundary is represented exactly by its Floquet-wave dynamic
-stiffness (:func:`_termination`): the point receptance follows by condensation
+stiffness (``_termination`` in the source): the point receptance follows by condensation
 alone, vectorised over frequency; transfer receptances mesh ``n_bays`` bays
 explicitly (banded solve per frequency) between the exact terminations.
 
@@ -610,7 +610,7 @@ def resonances(rail, support, sleeper_spacing, *, direction="vertical",
     peak of the *mid-span* receptance within +-15 % of
     :func:`pinned_pinned_frequency_timoshenko`.  The search grid has
     ``n_freqs`` log-spaced frequencies from 10 Hz to 1.6 times that value;
-    peaks and prominences as in :func:`find_peaks_resonances`.
+    peaks and prominences as in :func:`bogietrack.numerics.find_peaks_resonances`.
 
     Over a sleeper the pinned-pinned mode has a node at the load point: the
     receptance has a dip, not a peak.  If it has no peak within +-5 % of the
