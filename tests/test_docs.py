@@ -1,9 +1,8 @@
 """Documentation is true to the code: numpydoc on the public API, generated pages current,
-example notebooks run."""
+the README's examples run (the notebooks: tests/test_notebooks.py; the site: tests/test_api_docs.py)."""
 
 import importlib
 import inspect
-import json
 import pkgutil
 import sys
 from pathlib import Path
@@ -59,25 +58,6 @@ def test_no_prints_in_library():
             continue
         for i, line in enumerate(p.read_text().splitlines(), 1):
             assert not line.lstrip().startswith("print("), f"{p.name}:{i} prints"
-
-
-#: Notebooks that run in a few seconds: in the default test run; the others behind -m notebooks.
-QUICK_NOTEBOOKS = {"fig02_soft_track_receptance.ipynb", "fig03_hard_track_receptance.ipynb",
-                   "fig05_tracks_compared.ipynb", "fig07_torsion_modes.ipynb"}
-NOTEBOOKS = [pytest.param(p, id=p.name, marks=() if p.name in QUICK_NOTEBOOKS else pytest.mark.notebooks)
-             for p in sorted((ROOT / "examples").glob("*.ipynb"))]
-
-
-@pytest.mark.parametrize("nb", NOTEBOOKS)
-def test_example_notebooks_run(nb, tmp_path, monkeypatch):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    monkeypatch.chdir(tmp_path)
-    cells = json.loads(nb.read_text())["cells"]
-    code = "\n".join("".join(c["source"]) for c in cells if c["cell_type"] == "code")
-    exec(compile(code, str(nb), "exec"), {"__name__": "__main__"})
-    assert list(tmp_path.glob("*.png")), "the notebook should write its figure"
 
 
 def test_readme_python_example_runs(tmp_path, monkeypatch):
