@@ -3,11 +3,11 @@
 Run:  python scripts/identify_paper.py            (search, then write the presets and the report)
       python scripts/identify_paper.py --no-write (search only, print the parameters)
 
-The search is deterministic (fixed seeds) and takes about an hour of one core:
-stage 1 is a block-coordinate differential evolution of the mean vertical cushions
-against the Fig. 8 statements (:func:`bogietrack.identify_paper.identify_fig8`), stage 2
+The search is deterministic (fixed seeds) and takes about 20 minutes of one core
+(1271 s measured with a second job on the machine): stage 1 is a block-coordinate differential evolution of the mean vertical cushions
+against the Fig. 8 statements (:func:`bogietrack.studies.identify_fig8`), stage 2
 adds the over/between contrast and the Q amplitudes of Sec. 4.3 and, on the hard track,
-the Sec. 4.1 mode counts (:func:`bogietrack.identify_paper.identify`).  The starting
+the Sec. 4.1 mode counts (:func:`bogietrack.studies.identify`).  The starting
 tracks are the reference-model presets ``<name>_reference`` (their lateral cushions,
 couplings other than ``k_cy``, rail and support data are kept).  The report
 (docs/identification-paper.json) holds the measured Fig. 8 statements, the modes

@@ -2,7 +2,7 @@
 
 The shipped presets ``soft``, ``hard``, ``very_hard`` carry vertical cushions identified
 to the paper's forced response (``python scripts/identify_paper.py``,
-:mod:`bogietrack.identify_paper`).  Statements of the paper that the set does not reach
+:mod:`bogietrack.studies`).  Statements of the paper that the set does not reach
 are ``xfail(strict=True)``: they fail loudly as soon as a change reaches them, so that
 docs/model.md ("Track identified to the paper") is revised.
 """
@@ -149,7 +149,7 @@ def test_torque_amplitudes():
 
 @pytest.mark.slow
 def test_identification_reproduces_presets(tmp_path):
-    """``python scripts/identify_paper.py`` regenerates the shipped presets (about an hour)."""
+    """``python scripts/identify_paper.py`` regenerates the shipped presets (about 20 minutes)."""
     import dataclasses
     import importlib.util
     from pathlib import Path

@@ -29,7 +29,7 @@ wheelbase distance 2b.
 
 Everything here is deterministic; ``bogietrack identify-track`` runs it and
 rewrites the track presets ``<name>_reference`` (the presets ``<name>`` carry the
-set identified to the paper's forced response, :mod:`bogietrack.identify_paper`).
+set identified to the paper's forced response, :mod:`bogietrack.studies`).
 """
 
 from __future__ import annotations
