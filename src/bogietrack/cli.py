@@ -224,6 +224,10 @@ def _check_args(args):
             _refuse("--output", args.output, "only with --plot")
         if args.output is None:
             args.output = "wheel"
+        if args.log_f is not None and not args.plot:
+            _refuse("--log-f" if args.log_f else "--no-log-f", args.log_f, "only with --plot")
+        if args.log_f is None:
+            args.log_f = True
         if args.output not in outs:
             _refuse("--output", args.output, f"one of {', '.join(outs)}")
         if args.arrays and not args.json:
@@ -254,8 +258,23 @@ def _check_args(args):
             _refuse("--method", args.method, f"one of {', '.join(SOLVER_METHODS)}")
         _num("--rtol", args.rtol, 1e-10, 1e-3)
         _check_plot("--plot", args.plot)
+        for opt, v in (("--t-from", args.t_from), ("--t-to", args.t_to)):
+            if v is not None and not args.plot:
+                _refuse(opt, v, "only with --plot (the window of the figure; the printed summary is the "
+                        "second half of the run)")
+        _num("--t-from", args.t_from, 0.0, args.t_end, high_open=True)
+        lo = 0.0 if args.t_from is None else args.t_from
+        _num("--t-to", args.t_to, lo, args.t_end, low_open=True)
+        if args.t_from is not None or args.t_to is not None:
+            n = max(2, round(args.t_end / 1e-4) + 1)   # the output times of Simulation.run
+            dt = args.t_end / (n - 1)
+            hi = args.t_end if args.t_to is None else args.t_to
+            if hi - lo < 2 * dt:
+                _refuse("--t-to" if args.t_to is not None else "--t-from", hi if args.t_to is not None else lo,
+                        f"a window of at least {2 * dt:.3g} s (two output times, one every {dt:.3g} s)")
         _check_save("--save", args.save)
         _check_distinct(args, ("--plot", "plot"), ("--save", "save"))
+        args.roughness_input = _roughness_from_args(args)
     if c == "identify-bogie":
         from ._validation import check_output_path
 
@@ -345,11 +364,19 @@ def _cmd_identify_track(args):
 
     from ._validation import check_parameters
 
+    import time
+
     out_dir = Path(args.out) if args.out else Path.cwd()
     summary = {}
     found = {}
-    for name in args.names or list(TRACK_DATA):  # identify and check all before writing any
-        found[name] = identify_track(name, half_wheelbase=args.half_wheelbase)
+    names = args.names or list(TRACK_DATA)
+    prog, t0 = _Progress(args), time.monotonic()
+    for i, name in enumerate(names):  # identify and check all before writing any
+        def relay(e, i=i):            # one count over all tracks
+            prog({**e, "done": i * e["total"] + e["done"], "total": len(names) * e["total"],
+                  "elapsed_s": time.monotonic() - t0})
+
+        found[name] = identify_track(name, half_wheelbase=args.half_wheelbase, progress=relay)
         check_parameters(found[name][0], f"identified track {name}")
     for name, (trk, src, rep) in found.items():
         # the reference-model tracks ship as <name>_reference; <name> is the paper set (issue 10)
@@ -411,7 +438,7 @@ def _cmd_modes(args):
     if args.plot or args.campbell:
         cd = np.linspace(0.0, defaults.CAMPBELL_SPIN_MAX, args.campbell or defaults.CAMPBELL_POINTS)
     res = sysm.modes(bending_f_max=args.bending_fmax, torsion_f_max=args.torsion_fmax, campbell=cd,
-                     workers=args.workers)
+                     workers=args.workers, progress=_Progress(args))
     if args.plot:
         files = res.plot(args.plot)
     if args.save:
@@ -457,7 +484,7 @@ def _cmd_frf(args):
 
                 fig = Figure(figsize=res.panels[2])
                 fig.subplots()
-            res.plot(fig.axes[0], output=args.output)
+            res.plot(fig.axes[0], output=args.output, log_f=args.log_f)
     if args.plot:
         from .results import save_figure
 
@@ -494,10 +521,12 @@ def _cmd_simulate(args):
             "hertz": args.hertz, "creep": args.creep, "cant": args.cant,
             "lateral": not args.no_lateral, "kinematic_coupling": args.kinematic_coupling,
             "curve_radius": float("inf") if args.curve_radius is None else args.curve_radius}
+    if args.roughness_input is not None:
+        opts["roughness"] = args.roughness_input
     run = {"method": args.method, "rtol": args.rtol}
-    res = sysm.simulate(args.t_end, basis_f_max=args.basis_fmax, run=run, **opts)
+    res = sysm.simulate(args.t_end, basis_f_max=args.basis_fmax, run=run, progress=_Progress(args), **opts)
     if args.plot:
-        res.plot(args.plot, t_from=max(0.0, args.t_end - 0.1))
+        res.plot(args.plot, t_from=args.t_from, t_to=args.t_to)
     if args.save:
         res.save(args.save)
     if args.json:
@@ -511,6 +540,12 @@ def _cmd_simulate(args):
               f"{i['unbalance_frequency_hz']:.2f} Hz), {i['n_bending_modes']} bending + "
               f"{i['n_torsion_modes']} torsion + {i['n_lateral_bogie_modes']} bogie lateral + "
               f"{i['n_lateral_track_modes']} track lateral modes, {i['rhs_evaluations']} RHS evaluations")
+        if args.roughness_input is not None:
+            rough = args.roughness_input
+            lines = ", ".join(f"{f:.1f}" for f in rough.lines_hz())
+            print(f"excitations: {len(rough.excitations)} (" + "; ".join(
+                e.to_dict()["type"] for e in rough.excitations) + ")"
+                + (f", lines at {lines} Hz" if lines else ""))
         print(res.message)
         s = res.summary()
         if s:
@@ -529,6 +564,9 @@ def _cmd_simulate(args):
                              f"{(s['Fy']['mean'][k] + s['F_flange']['mean'][k]) / 1e3:6.2f} kN"
                              f"  flange {100 * s['flange']['fraction'][k]:3.0f} %")
                 print(line)
+            df = s["Q"]["resolution_hz"]
+            print(f"spectral lines of Q (Hz, rounded to the resolution {df:.3g} Hz): " + "; ".join(
+                f"{lab} " + ", ".join(f"{f:g}" for f in fs) for lab, fs in zip(labels, s["Q"]["dominant_hz"])))
         if args.plot:
             print(f"figure written to {args.plot}")
     if not res.success:
@@ -542,7 +580,7 @@ def _cmd_identify_bogie(args):
 
     bg = presets.bogie(args.bogie)
     trk = presets.track(args.track)
-    res = identify_bogie(bg, trk, Omega=args.Omega, max_nfev=args.max_nfev)
+    res = identify_bogie(bg, trk, Omega=args.Omega, max_nfev=args.max_nfev, progress=_Progress(args))
     path = None
     if not args.dry_run:
         path = Path(args.out) if args.out else Path.cwd() / f"bogie-{args.bogie}.toml"
@@ -588,15 +626,31 @@ def _cmd_rerun(args):
 
 
 class _Progress:
-    """Progress lines on stderr: on a terminal unless ``--quiet``; ``-v`` also off a terminal."""
+    """Progress lines on stderr: on a terminal unless ``--quiet``; ``-v`` also off a terminal.
 
-    def __init__(self, args):
+    Two kinds of events arrive.  The steps of a study (``sweep``, ``paper``, ``run``:
+    ``done``, ``total``, ``key``, ``skipped``, ``elapsed_s``, optionally ``row``)
+    print one line each, with the row's numbers under ``-v``.  The events of a
+    library task (``task``: ``simulate``, ``modes``, ``identify-track``,
+    ``identify-bogie``; see ``bogietrack._progress``) print one line each under
+    ``-v``, with their ``detail``; without ``-v`` at most one line every
+    ``interval`` seconds per task, besides its first and last.
+    """
+
+    def __init__(self, args, interval=2.0):
         self.verbose = getattr(args, "verbose", 0)
         self.on = not getattr(args, "quiet", False) and (sys.stderr.isatty() or self.verbose > 0)
+        self.interval = interval
+        self.last = {}
 
     def __call__(self, event):
         if not self.on:
             return
+        line = self._task_line(event) if "task" in event else self._step_line(event)
+        if line:
+            print(line, file=sys.stderr, flush=True)
+
+    def _step_line(self, event):
         n, tot = event["done"], event["total"]
         el = event["elapsed_s"]
         eta = "" if event["skipped"] or n == tot else f", ~{el / max(n, 1) * (tot - n):.0f} s left"
@@ -606,7 +660,32 @@ class _Progress:
             r = event["row"]
             line += (f"\n        Q {r['Q_min'] / 1e3:.2f}-{r['Q_max'] / 1e3:.2f} kN, torque max "
                      f"{r['torque_max']:.0f} N m, slip max {r['slip_max']:.3f}")
-        print(line, file=sys.stderr, flush=True)
+        return line
+
+    def _task_line(self, event):
+        import time
+
+        task, done, tot = event["task"], event.get("done") or 0, event.get("total")
+        last = tot is not None and done >= tot
+        now = time.monotonic()
+        if not (self.verbose or done == 0 or last or now - self.last.get(task, -1e300) >= self.interval):
+            return None
+        self.last[task] = now
+        el = float(event.get("elapsed_s", 0.0))
+        if tot is None:
+            where = ""
+        elif event.get("unit"):
+            where = f"  ({100.0 * done / tot:.0f} % of {tot:g} {event['unit']})"
+        else:
+            where = f"  [{done}/{tot}]"
+        eta = event.get("eta_s")
+        if eta is None and tot is not None and 0 < done < tot:
+            eta = el / done * (tot - done)
+        left = f", ~{eta:.0f} s left" if eta is not None and not last and done > 0 else ""
+        line = f"{task}: {event['key']}{where}  {el:.1f} s{left}"
+        if self.verbose and event.get("detail"):
+            line += f"\n        {event['detail']}"
+        return line
 
 
 def _grid(text, name):
@@ -631,7 +710,7 @@ def _grid(text, name):
 
 
 def _excitations_from_args(args):
-    """Excitation descriptions from --corrugation, --polygon, --roughness."""
+    """Excitation descriptions from --corrugation, --polygon, --roughness; an invalid one names its option."""
     from .analysis import Corrugation, RandomRoughness, WheelPolygon
 
     exc = []
@@ -646,18 +725,24 @@ def _excitations_from_args(args):
             raise _ParameterError(name, spec, usage)
         return vals, parts[n_num:]
 
-    for spec in args.corrugation or []:
+    def made(opt, build, *a, **kw):
+        try:
+            return build(*a, **kw).to_dict()
+        except _ParameterError as e:
+            raise _ParameterError(f"{opt} {e.name}", e.value, e.allowed) from None
+
+    for spec in getattr(args, "corrugation", None) or []:
         (lam, amp), rest = nums(spec, "--corrugation", 2, "WAVELENGTH_M,AMPLITUDE_M[,left|right|both]")
-        exc.append(Corrugation(lam, amp, *rest[:1]).to_dict())
-    for spec in args.polygon or []:
+        exc.append(made("--corrugation", Corrugation, lam, amp, *rest[:1]))
+    for spec in getattr(args, "polygon", None) or []:
         parts = [p.strip() for p in spec.split(",")]
         try:
             order, amp = int(parts[0]), float(parts[1])
             phase = float(parts[2]) if len(parts) > 2 and parts[2] else 0.0
         except (ValueError, IndexError):
             raise _ParameterError("--polygon", spec, "ORDER,AMPLITUDE_M[,PHASE_RAD[,WHEEL|all]]") from None
-        exc.append(WheelPolygon(order, amp, phase, *parts[3:4]).to_dict())
-    for spec in args.roughness or []:
+        exc.append(made("--polygon", WheelPolygon, order, amp, phase, *parts[3:4]))
+    for spec in getattr(args, "roughness", None) or []:
         parts = [p.strip() for p in spec.split(",")]
         sp = parts[0]
         if sp.lower().endswith(".csv"):
@@ -674,8 +759,26 @@ def _excitations_from_args(args):
             lmax = float(parts[3]) if len(parts) > 3 and parts[3] else None
         except ValueError:
             raise _ParameterError("--roughness", spec, "SPECTRUM[,SEED[,WAVELENGTH_MIN[,WAVELENGTH_MAX]]]") from None
-        exc.append(RandomRoughness(sp, seed=seed, wavelength_min=lmin, wavelength_max=lmax).to_dict())
+        exc.append(made("--roughness", RandomRoughness, sp, seed=seed, wavelength_min=lmin, wavelength_max=lmax))
     return exc
+
+
+def _roughness_from_args(args):
+    """The excitations of ``simulate`` bound to its speed and spin (None without any): an
+    excitation line above the model's range is refused here, naming its option."""
+    exc = _excitations_from_args(args)
+    if not exc:
+        return None
+    from ._system import System
+    from .analysis import roughness_input
+
+    try:
+        return roughness_input(System(args.bogie_obj, args.track_obj, v0=args.v0), exc)
+    except _ParameterError as e:
+        opt = {"wavelength": "--corrugation", "order": "--polygon", "wavelength_min": "--roughness"}.get(e.name)
+        if opt is None:
+            raise
+        raise _ParameterError(f"{opt} {e.name}", e.value, e.allowed) from None
 
 
 def _cmd_sweep(args):
@@ -764,6 +867,15 @@ def _add_progress_flags(s):
                    help="more detail (also when stderr is not a terminal)")
 
 
+def _add_excitation_flags(s):
+    s.add_argument("--corrugation", action="append", metavar="WAVELENGTH,AMPLITUDE[,RAIL]",
+                   help="rail corrugation (m, m; rail left|right|both), repeatable")
+    s.add_argument("--polygon", action="append", metavar="ORDER,AMPLITUDE[,PHASE[,WHEEL]]",
+                   help="polygonal wheel (order, m, rad, ws1/right or all), repeatable")
+    s.add_argument("--roughness", action="append", metavar="SPECTRUM[,SEED[,LMIN[,LMAX]]]",
+                   help="random roughness: iso3095 or a CSV of wavelength_m,level_db; seed; wavelength band (m)")
+
+
 def _add_tool_commands(sub):
     """Parser entries of the commands for studies: rerun, sweep, run, config, paper."""
     s = sub.add_parser("rerun", help="re-run the analysis that wrote a result file, from the file alone")
@@ -783,12 +895,7 @@ def _add_tool_commands(sub):
     s.add_argument("--cant", nargs="+", default=["0"], help="cant values (m), default 0")
     s.add_argument("--amplitude", nargs="+", default=["1"],
                    help="factors on the excitation amplitudes (default 1)")
-    s.add_argument("--corrugation", action="append", metavar="WAVELENGTH,AMPLITUDE[,RAIL]",
-                   help="rail corrugation (m, m; rail left|right|both), repeatable")
-    s.add_argument("--polygon", action="append", metavar="ORDER,AMPLITUDE[,PHASE[,WHEEL]]",
-                   help="polygonal wheel (order, m, rad, ws1/right or all), repeatable")
-    s.add_argument("--roughness", action="append", metavar="SPECTRUM[,SEED[,LMIN[,LMAX]]]",
-                   help="random roughness: iso3095 or a CSV of wavelength_m,level_db; seed; wavelength band (m)")
+    _add_excitation_flags(s)
     s.add_argument("--t-end", type=float, default=0.3, help="simulated time per case (s), default 0.3")
     s.add_argument("--t-from", type=float, default=None, help="start of the evaluated window (s), default t_end/2")
     s.add_argument("--basis-fmax", type=float, default=defaults.BASIS_F_MAX,
@@ -877,6 +984,7 @@ def build_parser():
     s.add_argument("--out", metavar="DIR", help="directory for the TOML files (default: the current directory)")
     s.add_argument("--half-wheelbase", type=float, default=1.25, help="b (m) for the couplings")
     s.add_argument("--json", action="store_true", help="print JSON")
+    _add_progress_flags(s)
     s.set_defaults(func=_cmd_identify_track)
     s = sub.add_parser("modes", help="natural vibrations: bending, torsion, lateral (Sec. 3.1, Figs. 6, 7)")
     s.add_argument("--bogie", default="25ANa", help="bogie preset name or TOML file (default: 25ANa)")
@@ -900,6 +1008,7 @@ def build_parser():
     s.add_argument("--json", action="store_true", help="print JSON")
     s.add_argument("--plot", metavar="DIR", help="write the Fig. 6/7-style figures and the Campbell diagram")
     s.add_argument("--save", metavar="FILE", help="write results (.json or .npz)")
+    _add_progress_flags(s)
     s.set_defaults(func=_cmd_modes)
 
     s = sub.add_parser("frf", help="frequency response to a wheel-rail force pair (3.14)-(3.17), Fig. 8")
@@ -913,6 +1022,8 @@ def build_parser():
     s.add_argument("--basis-fmax", type=float, default=defaults.BASIS_F_MAX,
                    help=f"upper end of the modal basis (Hz), default {defaults.BASIS_F_MAX:g}")
     s.add_argument("--output", default=None, help="with --plot: wheel (default), rail, relative or contact_force")
+    s.add_argument("--log-f", action=argparse.BooleanOptionalAction, default=None,
+                   help="with --plot: logarithmic frequency axis (default), --no-log-f for a linear one as in Fig. 8")
     s.add_argument("--json", action="store_true", help="print JSON (peaks and info)")
     s.add_argument("--arrays", action="store_true", help="with --json: also the frequency and |alpha| arrays")
     s.add_argument("--plot", metavar="FILE", help="write the Fig. 8-style figure")
@@ -939,11 +1050,18 @@ def build_parser():
                    help="vertical-longitudinal-torsional model only (no lateral subsystem, spin, flange)")
     s.add_argument("--kinematic-coupling", action="store_true",
                    help="add the wheelset yaw and the rolling-radius difference to the creepages")
+    _add_excitation_flags(s)
     s.add_argument("--method", default="RK45", help="solve_ivp method (default RK45)")
     s.add_argument("--rtol", type=float, default=1e-6, help="relative tolerance (default 1e-6)")
     s.add_argument("--json", action="store_true", help="print JSON (summary)")
-    s.add_argument("--plot", metavar="FILE", help="write the Fig. 9-12-style figure (last 0.1 s)")
+    s.add_argument("--plot", metavar="FILE", help="write the Fig. 9-12-style figure (the whole run, or the "
+                   "window --t-from/--t-to)")
+    s.add_argument("--t-from", type=float, default=None, metavar="T",
+                   help="with --plot: start of the plotted window (s), default 0")
+    s.add_argument("--t-to", type=float, default=None, metavar="T",
+                   help="with --plot: end of the plotted window (s), default --t-end")
     s.add_argument("--save", metavar="FILE", help="write results (.json summary or .npz time histories)")
+    _add_progress_flags(s)
     s.set_defaults(func=_cmd_simulate)
 
     s = sub.add_parser("identify-bogie", help="identify the bogie numbers from the paper's f1-f12 and rewrite the preset")
@@ -956,6 +1074,7 @@ def build_parser():
     s.add_argument("--table", metavar="FILE", help="write the residual table (markdown), e.g. docs/bogie-identification.md")
     s.add_argument("--dry-run", action="store_true", help="do not rewrite the preset")
     s.add_argument("--json", action="store_true", help="print JSON")
+    _add_progress_flags(s)
     s.set_defaults(func=_cmd_identify_bogie)
     _add_tool_commands(sub)
     return p

@@ -167,31 +167,41 @@ PATH_DIR = st.sampled_from(["d", "new_dir", "/missing/dir", "existing.png", "", 
 GRID = st.sampled_from(["30:90:13", "30:90:0", "90:30:3", "a:b:c", "1:2", "30:90:100000", "1:1:1"])
 FILE_IN = st.sampled_from(["nope.npz", "existing.png", "bin.toml", "bad.toml", "", "d", "nope.json"])
 
+EXC = {"--corrugation": st.sampled_from(["0.06,10e-6,right", "0.06,10e-6", "x", "0,1e-6,left", "0.06,-1,both",
+                                         "0.06,1e-5,middle", "", "0.5,2e-6,left", "0.01,1e-6"]),
+       "--polygon": st.sampled_from(["20,5e-5", "20,5e-5,0,ws1/right", "0,1e-5", "a,b", "20,5e-5,0,ws9/left",
+                                     "3,1e-5,0,all", "50,1e-5"]),
+       "--roughness": st.sampled_from(["iso3095", "iso3095,1", "nope", "iso3095,1,0.01,0.1", "bin.toml",
+                                       "iso3095,x", "iso3095,2,0.1"])}
+
 SPEC = {
     "presets": {"--json": None},
     "preset": {},
     "track": {"--track": PRESET_T, "--bogie": PRESET_B, "--json": None, "--plot": PATH_OUT, "--save": PATH_OUT},
     "tracks": {"--bogie": PRESET_B, "--json": None, "--plot": PATH_OUT, "--save": PATH_OUT},
     "identify-track": {"--out": st.sampled_from(["d", "/missing/dir", "existing.png", ".", ""]),
-                       "--half-wheelbase": num(0.5, 2.0), "--json": None},
+                       "--half-wheelbase": num(0.5, 2.0), "--json": None, "-q": None, "-v": None},
     "modes": {"--bogie": PRESET_B, "--track": PRESET_T, "--v0": num(1.0, 120.0), "--spin": num(-500.0, 500.0), "--omega": FLOAT,
               "--bending-fmax": num(1.0, 2000.0), "--fmax": FLOAT, "--torsion-fmax": num(1.0, 5000.0),
               "--campbell": st.one_of(st.integers(0, 101).map(str), INT),
               "--wheelset-only": None, "--free": None, "--springs": st.tuples(num(1e4, 1e9), num(1e4, 1e9)), "--json": None,
-              "--plot": PATH_OUT, "--save": PATH_OUT},
+              "--plot": PATH_OUT, "--save": PATH_OUT, "-q": None, "-v": None},
     "frf": {"--bogie": PRESET_B, "--track": st.lists(PRESET_T, min_size=1, max_size=3), "--v0": num(1.0, 120.0),
             "--wheel": WHEEL, "--fmin": num(0.0, 100.0), "--fmax": num(0.0, 1300.0), "--df": num(0.0, 50.0),
             "--basis-fmax": num(1.0, 5000.0),
             "--output": st.sampled_from(["wheel", "rail", "relative", "contact_force", "x"]), "--json": None,
-            "--arrays": None, "--plot": PATH_OUT, "--save": PATH_OUT},
+            "--arrays": None, "--plot": PATH_OUT, "--save": PATH_OUT, "--log-f": None, "--no-log-f": None},
     "simulate": {"--bogie": PRESET_B, "--track": PRESET_T, "--v0": num(1.0, 120.0), "--t-end": num(0.0, 100.0), "--basis-fmax": num(1.0, 5000.0),
                  "--hertz": st.sampled_from(["nonlinear", "linear", "x"]),
                  "--creep": st.sampled_from(["nonlinear", "linear", "none", "x"]), "--curve-radius": st.one_of(num(-8000.0, -150.0), num(150.0, 8000.0)),
                  "--cant": num(0.0, 0.25), "--no-parametric": None, "--no-unbalance": None,
                  "--method": st.sampled_from(["RK45", "DOP853", "Radau", "BDF", "LSODA", "RK23", "Euler", ""]),
-                 "--rtol": num(1e-10, 1e-3), "--json": None, "--plot": PATH_OUT, "--save": PATH_OUT},
+                 "--rtol": num(1e-10, 1e-3), "--json": None, "--plot": PATH_OUT, "--save": PATH_OUT,
+                 "-q": None, "-v": None, "--corrugation": EXC["--corrugation"], "--polygon": EXC["--polygon"],
+                 "--roughness": EXC["--roughness"], "--t-from": num(0.0, 1.0), "--t-to": num(0.0, 1.0)},
     "identify-bogie": {"--bogie": PRESET_B, "--track": PRESET_T, "--spin": num(-500.0, 500.0), "--max-nfev": st.one_of(st.integers(1, 10000).map(str), INT),
-                       "--out": PATH_OUT, "--table": PATH_OUT, "--dry-run": None, "--json": None},
+                       "--out": PATH_OUT, "--table": PATH_OUT, "--dry-run": None, "--json": None,
+                       "-q": None, "-v": None},
     # the study commands (their work is stubbed like the analyses: these check the arguments)
     "paper": {"--out": PATH_DIR, "--quick": None, "--json": None, "-q": None, "-v": None},
     "run": {"--out": PATH_DIR, "--json": None, "-q": None, "-v": None},
@@ -203,11 +213,7 @@ SPEC = {
                                          min_size=1, max_size=2),
               "--cant": st.lists(num(0.0, 0.25), min_size=1, max_size=2),
               "--amplitude": st.lists(num(0.0, 10.0), min_size=1, max_size=2),
-              "--corrugation": st.sampled_from(["0.06,10e-6,right", "0.06,10e-6", "x", "0,1e-6,left", "0.06,-1,both",
-                                                "0.06,1e-5,middle", ""]),
-              "--polygon": st.sampled_from(["20,5e-5", "20,5e-5,0,ws1/right", "0,1e-5", "a,b", "20,5e-5,0,ws9/left"]),
-              "--roughness": st.sampled_from(["iso3095", "iso3095,1", "nope", "iso3095,1,0.01,0.1", "bin.toml",
-                                              "iso3095,x"]),
+              **EXC,
               "--t-end": num(0.0, 100.0), "--t-from": num(0.0, 100.0), "--basis-fmax": num(1.0, 5000.0),
               "--hertz": st.sampled_from(["nonlinear", "linear", "x"]),
               "--creep": st.sampled_from(["nonlinear", "linear", "none", "x"]), "--no-parametric": None,
@@ -290,6 +296,9 @@ def _sane_call(name, a, kw):
         assert kw["basis_f_max"] >= f.max() and finite(kw["basis_f_max"])
     if name == "simulate":
         assert 0 < a[1] <= 100 and 1e-10 <= kw["run"]["rtol"] <= 1e-3
+        h = kw.get("roughness")
+        assert h is None or (isinstance(h, bt.analysis.RoughnessInput) and h.excitations
+                             and all(0 < f <= 1300 for f in h.lines_hz()) and h.v0 == a[0].v0)
         R = kw.get("curve_radius", math.inf)
         assert R == math.inf or abs(R) >= 150
     if name == "modes":

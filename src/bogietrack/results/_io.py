@@ -383,6 +383,88 @@ def check_figure_path(path):
     return p
 
 
+def legend_beside(fig, entries, fontsize=8):
+    """Legends to the right of their Axes, outside every data area, and the layout that fits them.
+
+    Each legend goes to the right of its Axes and of the Axes drawn beside it (a
+    colour bar, a twin with its own tick labels); the figure is then laid out
+    (``tight_layout``) so that the legends lie inside it, and the legends are
+    placed again for the new layout (twice), so that a plain ``savefig`` keeps
+    them as well as :func:`save_figure` and Jupyter's inline display.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+    entries : sequence of (Axes, handles, labels, beside)
+        ``handles``, ``labels`` None for the Axes' own entries; ``beside`` a
+        sequence of Axes to the right of it.
+    fontsize : float
+        Font size (pt).
+
+    Returns
+    -------
+    list of matplotlib.legend.Legend
+    """
+    placed = []
+    for ax, handles, labels, beside in entries:
+        if handles is None:
+            handles, labels = ax.get_legend_handles_labels()
+        if labels:
+            leg = ax.legend(handles, labels, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0,
+                            fontsize=fontsize)
+            placed.append((leg, ax, tuple(beside)))
+
+    def anchor():
+        for leg, ax, beside in placed:
+            inv = ax.transAxes.inverted()
+            right = max([1.0] + [float(inv.transform(b.get_tightbbox().p1)[0]) for b in beside])
+            leg.set_bbox_to_anchor((right + 0.02, 1.0), transform=ax.transAxes)
+
+    anchor()
+    for _ in range(2):
+        fig.tight_layout()
+        anchor()
+    return [leg for leg, _, _ in placed]
+
+
+def legend_above(fig, axes, title=None, ncol=4, fontsize=8):
+    """One legend for all ``axes``, across the top of the figure under ``title``, and the layout.
+
+    The entries of every Axes are listed once (by label); the Axes are laid out
+    (``tight_layout``) in the space below the legend, so that it covers no data.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+    axes : array of Axes
+    title : matplotlib.text.Text, optional
+        The figure's title (``fig.suptitle(...)``); the legend goes under it.
+    ncol : int
+        Columns of the legend.
+    fontsize : float
+        Font size (pt).
+
+    Returns
+    -------
+    matplotlib.legend.Legend or None
+    """
+    handles, labels = [], []
+    for a in np.ravel(axes):
+        for h, lab in zip(*a.get_legend_handles_labels()):
+            if lab not in labels:
+                handles.append(h)
+                labels.append(lab)
+    height = fig.bbox.height
+    top = 1.0 if title is None else float(title.get_window_extent().y0) / height - 0.005
+    leg = None
+    if labels:
+        leg = fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, top),
+                         ncol=min(ncol, len(labels)), fontsize=fontsize, frameon=False)
+        top -= float(leg.get_window_extent().height) / height + 0.005
+    fig.tight_layout(rect=(0.0, 0.0, 1.0, top))
+    return leg
+
+
 def save_figure(fig, path, dpi=120):
     """Write a figure atomically (temporary file, then rename).
 

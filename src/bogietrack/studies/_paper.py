@@ -220,8 +220,7 @@ def paper_report(out, level="quick", progress=None):
                                     sum(1 for p_ in peaks if p_ > 250.0), "",
                                     "paper: all resonance peaks lie in 0-250 Hz; peaks of prominence >= 5 % of the maximum"))
         keep(8, r, f"fig08_frf_{name}")
-    ax.set_xscale("log")
-    ax.set_title(f"FRF at {defaults.FRF_WHEEL}, v0 = {defaults.V0:g} m/s")
+    # the FRF's own title (excited wheel, v0, Omega), logarithmic frequency axis, legend beside
     save_figure(fig, out / "figures" / "fig08.png")
     figs[8]["figure"] = out / "figures" / "fig08.png"
     tick("frf")
@@ -265,8 +264,8 @@ def paper_report(out, level="quick", progress=None):
             figs[n]["rows"].append(_row(q, pv, v, unit))
         if s:
             figs[n]["rows"].append(_row("spectral lines of Q, ws1 right", None,
-                                        ", ".join(f"{f:.0f}" for f in s["Q"]["dominant_hz"][1]), "Hz",
-                                        f"resolution {1.0 / max(t_end - t_from, 1e-9):.0f} Hz"))
+                                        ", ".join(f"{f:g}" for f in s["Q"]["dominant_hz"][1]), "Hz",
+                                        f"rounded to the resolution {s['Q']['resolution_hz']:.3g} Hz"))
         if n in (9, 10) and s and res.slip_translational is not None and res.window(t_from).sum() > 16:
             f_om = i["unbalance_frequency_hz"]
             for name, label in (("slip_translational", "translational resultant"),
