@@ -260,3 +260,26 @@ def test_cli_prints_lines_with_their_resolution(capsys):
     assert "rounded to the resolution 59.9 Hz" in line
     nums = [float(x) for x in re.findall(r"(?<![\w.])\d+(?:\.\d+)?(?=[,;]|$)", line.split("):")[1])]
     assert nums and all(f == round(f, -1) for f in nums), line
+
+
+@pytest.mark.parametrize("name", ["frf", "simulation", "track_receptance"])
+def test_a_users_own_figure_keeps_its_layout(results, name):
+    """Drawn into the user's Axes, the result leaves the figure's layout engine and positions alone."""
+    import warnings
+
+    from matplotlib.figure import Figure
+
+    r = results[name]
+    nr, nc, size = r.panels
+    fig = Figure(figsize=size, layout="constrained")
+    axes = fig.subplots(nr, nc, squeeze=False)
+    engine = fig.get_layout_engine()
+    fig2 = Figure(figsize=size)
+    axes2 = fig2.subplots(nr, nc, squeeze=False)
+    before = [a.get_position().bounds for a in axes2.flat]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        r.plot(axes if axes.size > 1 else axes[0, 0])
+        r.plot(axes2 if axes2.size > 1 else axes2[0, 0])
+    assert fig.get_layout_engine() is engine
+    assert [a.get_position().bounds for a in axes2.flat] == before

@@ -31,6 +31,7 @@ import io
 import json
 import math
 import os
+import weakref
 import zipfile
 from pathlib import Path
 
@@ -47,6 +48,9 @@ FORMAT = {"name": "bogietrack-result", "version": 1}
 _SUFFIXES = (".json", ".npz") + EXPORT_SUFFIXES
 
 _KINDS: dict = {}
+# figures that Result.plot created itself: only these are laid out again (a user's own
+# figure, drawn into through its Axes, keeps its layout and its layout engine)
+_OWN_FIGURES: "weakref.WeakSet" = weakref.WeakSet()
 
 
 def jsonable(x):
@@ -328,9 +332,7 @@ class Result:
         nr, nc, size = self.panels
         path = None
         if target is None:
-            import matplotlib.pyplot as plt
-
-            fig = plt.figure(figsize=size)
+            fig = new_figure(size, pyplot=True)
             axes = np.array(fig.subplots(nr, nc, squeeze=False))
         elif _is_axes(target) or (isinstance(target, (list, tuple, np.ndarray)) and len(target)
                                    and all(_is_axes(a) for a in np.ravel(target))):
@@ -341,11 +343,9 @@ class Result:
             axes = axes.reshape(nr, nc)
             fig = axes[0, 0].figure
         elif isinstance(target, (str, os.PathLike)):
-            from matplotlib.figure import Figure
-
             path = Path(target)
             check_figure_path(path)
-            fig = Figure(figsize=size)
+            fig = new_figure(size)
             axes = np.array(fig.subplots(nr, nc, squeeze=False))
         else:
             raise ParameterError("target", type(target).__name__, "None, matplotlib Axes or a file path")
@@ -383,6 +383,33 @@ def check_figure_path(path):
     return p
 
 
+def new_figure(size=None, pyplot=False):
+    """A new figure of a result's plot, which the results' legend helpers may lay out.
+
+    Parameters
+    ----------
+    size : tuple of float, optional
+        Width and height (in); default matplotlib's.
+    pyplot : bool
+        True: a pyplot figure (shown by Jupyter's inline backend); False: a
+        figure without pyplot or a backend (for files).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    if pyplot:
+        import matplotlib.pyplot as plt
+
+        fig = plt.figure(figsize=size)
+    else:
+        from matplotlib.figure import Figure
+
+        fig = Figure(figsize=size)
+    _OWN_FIGURES.add(fig)
+    return fig
+
+
 def legend_beside(fig, entries, fontsize=8):
     """Legends to the right of their Axes, outside every data area, and the layout that fits them.
 
@@ -390,7 +417,10 @@ def legend_beside(fig, entries, fontsize=8):
     colour bar, a twin with its own tick labels); the figure is then laid out
     (``tight_layout``) so that the legends lie inside it, and the legends are
     placed again for the new layout (twice), so that a plain ``savefig`` keeps
-    them as well as :func:`save_figure` and Jupyter's inline display.
+    them as well as :func:`save_figure` and Jupyter's inline display.  A figure
+    that :meth:`Result.plot` did not create (the user's, drawn into through its
+    Axes) keeps its layout and layout engine: the legends are placed beside the
+    Axes only.
 
     Parameters
     ----------
@@ -421,9 +451,10 @@ def legend_beside(fig, entries, fontsize=8):
             leg.set_bbox_to_anchor((right + 0.02, 1.0), transform=ax.transAxes)
 
     anchor()
-    for _ in range(2):
-        fig.tight_layout()
-        anchor()
+    if fig in _OWN_FIGURES:
+        for _ in range(2):
+            fig.tight_layout()
+            anchor()
     return [leg for leg, _, _ in placed]
 
 
@@ -432,6 +463,7 @@ def legend_above(fig, axes, title=None, ncol=4, fontsize=8):
 
     The entries of every Axes are listed once (by label); the Axes are laid out
     (``tight_layout``) in the space below the legend, so that it covers no data.
+    A figure that :meth:`Result.plot` did not create keeps its own layout.
 
     Parameters
     ----------
@@ -461,7 +493,8 @@ def legend_above(fig, axes, title=None, ncol=4, fontsize=8):
         leg = fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, top),
                          ncol=min(ncol, len(labels)), fontsize=fontsize, frameon=False)
         top -= float(leg.get_window_extent().height) / height + 0.005
-    fig.tight_layout(rect=(0.0, 0.0, 1.0, top))
+    if fig in _OWN_FIGURES:
+        fig.tight_layout(rect=(0.0, 0.0, 1.0, top))
     return leg
 
 

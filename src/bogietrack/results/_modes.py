@@ -16,7 +16,7 @@ import numpy as np
 
 from ..bogie import PAPER_HARD_120_8, match_paper_modes
 from .._validation import ParameterError
-from ._io import Result, check_figure_path, legend_beside, save_figure
+from ._io import Result, check_figure_path, legend_beside, new_figure, save_figure
 
 __all__ = ["ModesResult", "plot_bending_modes", "plot_torsion_modes",
            "plot_campbell"]
@@ -154,14 +154,10 @@ class ModesResult(Result):
         draw = {"bending": plot_bending_modes, "torsion": plot_torsion_modes,
                 "campbell": lambda r, fig=None, ax=None: plot_campbell(r.campbell, fig=fig, ax=ax)}[figure]
         if target is None:
-            import matplotlib.pyplot as plt
-
-            fig = plt.figure()
+            fig = new_figure(pyplot=True)
             draw(self, fig=fig, **options)
         elif isinstance(target, (str, os.PathLike)):
-            from matplotlib.figure import Figure
-
-            fig = Figure()
+            fig = new_figure()
             draw(self, fig=fig, **options)
             save_figure(fig, target)
         elif figure == "campbell" and hasattr(target, "plot"):
@@ -179,9 +175,7 @@ _COLORS = {"U1": "red", "W1": "blue", "U2": "green", "W2": "black"}
 
 def _new(fig, size):
     if fig is None:
-        from matplotlib.figure import Figure
-
-        fig = Figure()
+        return new_figure(size)
     fig.set_size_inches(*size)
     return fig
 
