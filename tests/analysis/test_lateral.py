@@ -412,6 +412,21 @@ def test_dynamic_unbalance_moments_match_frequency_domain():
     assert np.max(np.abs(res.w - exw)) < 1e-3 * np.max(np.abs(exw))
 
 
+def test_nonzero_I_xz_refused():
+    """The I_xz term of (3.2)_7 is not in the simulation: a non-zero I_xz is refused, not ignored."""
+    rings = tuple(dataclasses.replace(r, I_xz=0.01) if k == 0 else r
+                  for k, r in enumerate(BOGIE.wheelset.rings))
+    b = dataclasses.replace(BOGIE, wheelset=dataclasses.replace(BOGIE.wheelset, rings=rings))
+    mm = ModalModel(b, HARD, v0=75.6, basis_f_max=100.0)
+    with pytest.raises(bt.ParameterError, match=r"rings\[0\]\.I_xz"):
+        Simulation(mm)
+    Simulation(mm, unbalance=False)                  # without the unbalances it plays no part
+    system = bt.System(b, HARD, v0=75.6)
+    with pytest.raises(bt.ParameterError, match=r"rings\[0\]\.I_xz"):
+        system.simulate(0.01, basis_f_max=100.0)
+    assert not system.builds                          # refused before the modal model is built
+
+
 def test_kinematic_coupling_curving_state_mirror_and_angle_of_attack(modal):
     """With the kinematic coupling the static curving state is mirrored too, and the leading
     and trailing wheelsets differ (angle of attack +-b/R0); the net load is still balanced."""

@@ -60,7 +60,8 @@ from .._faults import contact_fault
 from .._progress import Reporter
 from ..defaults import WHEELS as WHEEL_NAMES
 from .._threads import limited
-from .._validation import (ParameterError, check_bool, check_curve, check_number, check_run, checked_function,
+from .._validation import (ParameterError, check_bool, check_curve, check_dynamic_unbalance, check_number,
+                           check_run, checked_function,
                            checked_loads)
 from ._modal_equations import RAIL_UNDER, WHEELS, ModalModel
 from ..track import DOF_NAMES
@@ -519,6 +520,7 @@ class Simulation:
         self._unb = rings
         # dynamic unbalances (3.2)_7: products of inertia I_xy, I_yz of the rings
         dyn = []
+        check_dynamic_unbalance(bogie.wheelset.rings, self.unbalance)
         for l, name in enumerate(("ws1", "ws2")):
             for k, r in enumerate(bogie.wheelset.rings):
                 if r.I_xy == 0.0 and r.I_yz == 0.0 and r.I_xz == 0.0:
@@ -881,9 +883,9 @@ class Simulation:
         ``-j (Omega + theta')^2 I_y``: ``(Omega + theta')^2 (I_yz cos Theta - I_xy sin Theta)``
         on the ring rotation phi (vertical plane) and
         ``-(Omega + theta')^2 (I_yz sin Theta + I_xy cos Theta)`` on psi.  The terms
-        with ``theta''``, with the ring's own angular velocity (the ``I_xz`` term of
-        (3.2)_7 and the counterpart in (3.2)_8) are of second order and left out
-        (docs/model.md).
+        with ``theta''`` and the counterpart in (3.2)_8 are of second order and left
+        out; a non-zero ``I_xz`` (the term with the ring's own angular velocity) is
+        refused (docs/model.md).
         """
         ang = self.Omega * t + self.D_t @ r + self.D_ph
         w2 = (self.Omega + self.D_t @ rd) ** 2
