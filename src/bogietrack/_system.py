@@ -16,8 +16,7 @@ import numpy as np
 from . import defaults
 from ._threads import limited
 from ._validation import (ParameterError, check_bool, check_choice, check_curve, check_freqs,
-                          check_dynamic_unbalance, check_number, check_options, check_parameters, check_progress,
-                          check_run)
+                          check_number, check_options, check_parameters, check_progress, check_run)
 from .params import Bogie, Track
 
 __all__ = ["System"]
@@ -412,7 +411,6 @@ class System:
         for name in ("parametric", "unbalance"):
             if name in options:
                 check_bool(name, options[name])
-        check_dynamic_unbalance(self._bogie.wheelset.rings, options.get("unbalance", True))
         res = self.simulation(basis_f_max=basis_f_max, **options).run(t_end, progress=progress, **(run or {}))
         # a described input (e.g. bogietrack.analysis.RoughnessInput) is recorded by its
         # description, so that bogietrack.rerun can rebuild it

@@ -10,7 +10,6 @@ import math
 __all__ = ["ParameterError", "check_number", "check_int", "check_bool", "check_choice", "check_freqs",
            "check_quantity", "check_parameters", "check_options", "check_output_path", "check_output_dir",
            "checked_function", "checked_loads", "count_check", "check_run", "check_curve", "check_progress",
-           "check_dynamic_unbalance",
            "SOLVER_METHODS"]
 
 #: The :func:`scipy.integrate.solve_ivp` methods a simulation accepts.
@@ -459,26 +458,6 @@ def check_run(t_end, t_start=0.0, method="RK45", rtol=1e-6, atol=None, n_out=Non
         max_step = check_number("max_step", max_step, low=0.0, low_open=True, scalar=True)
     return {"t_end": t_end, "t_start": t_start, "method": method, "rtol": rtol, "atol": atol,
             "n_out": n_out, "max_step": max_step}
-
-
-def check_dynamic_unbalance(rings, unbalance=True):
-    """Refuse a ring with a product of inertia ``I_xz`` that the simulation would not use.
-
-    Parameters
-    ----------
-    rings : sequence of bogietrack.params.Ring
-        The wheelset's rings.
-    unbalance : bool
-        Whether the unbalances are on (off: ``I_xz`` plays no part).
-    """
-    if not unbalance:
-        return
-    for k, r in enumerate(rings):
-        if r.I_xz != 0.0:
-            raise ParameterError(f"bogie.wheelset.rings[{k}].I_xz", r.I_xz,
-                                 "0: the I_xz term of (3.2)_7 (a rotating anisotropy of the ring's "
-                                 "diametral inertia) is not in the simulation; I_xy and I_yz are "
-                                 "(docs/model.md)")
 
 
 def check_curve(curve_radius, cant, v0, rail_spacing, cg_height):

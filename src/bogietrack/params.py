@@ -142,7 +142,7 @@ class Ring:
                      "dynamic unbalance: product of inertia I_xy of the ring, (3.2)_7-_8",
                      p=(-1.0, 1.0, _DYN_UNB), default=0.0)
     I_xz: float = _q("kg*m^2", -float("inf"), True, False,
-                     "dynamic unbalance: product of inertia I_xz of the ring, (3.2)_7 (not in the simulation: non-zero is refused)",
+                     "dynamic unbalance: product of inertia I_xz of the ring, (3.2)_7",
                      p=(-1.0, 1.0, _DYN_UNB), default=0.0)
     I_yz: float = _q("kg*m^2", -float("inf"), True, False,
                      "dynamic unbalance: product of inertia I_yz of the ring, (3.2)_7-_8",

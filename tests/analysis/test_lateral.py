@@ -412,19 +412,51 @@ def test_dynamic_unbalance_moments_match_frequency_domain():
     assert np.max(np.abs(res.w - exw)) < 1e-3 * np.max(np.abs(exw))
 
 
-def test_nonzero_I_xz_refused():
-    """The I_xz term of (3.2)_7 is not in the simulation: a non-zero I_xz is refused, not ignored."""
-    rings = tuple(dataclasses.replace(r, I_xz=0.01) if k == 0 else r
-                  for k, r in enumerate(BOGIE.wheelset.rings))
+def test_rotating_inertia_I_xz_matches_harmonic_balance():
+    """The I_xz term of (3.2)_7 against an independent first-order harmonic balance.
+
+    A harmonic moment at omega on the tilt phi_v of ws1's left wheel; the wheels carry
+    I_xz = 0.1 kg m^2 (J = 25 kg m^2).  The term d/dt[M_xz(t) q'] with M_xz turning at
+    2 Theta moves the response to the lines 2 Omega + omega and 2 Omega - omega:
+    ``R_+- = H(nu_+-)^-1 (-j nu_+- D V / 2)`` and ``(... conj(V))`` with ``V = j omega R_1``,
+    ``D = sum_k I_xz B_k^T [[-j, -1], [-1, j]] B_k exp(2j Delta_k)``
+    (B_k the modal rows of phi_v, psi of ring k), ``nu_+- = 2 Omega +- omega``.  Linear
+    contact, vertical model, started on the predicted state: the simulated response
+    minus the first-order line R_1 equals the predicted sidebands to 1 % (the rest is of
+    second order: I_xz / J = 0.004, and the torsion theta in Theta; measured 0.25 %).
+    """
+    a = 0.1
+    rings = tuple(dataclasses.replace(r, I_xz=a, eccentricity=0.0) if r.kind == "wheel"
+                  else dataclasses.replace(r, eccentricity=0.0) for r in BOGIE.wheelset.rings)
     b = dataclasses.replace(BOGIE, wheelset=dataclasses.replace(BOGIE.wheelset, rings=rings))
-    mm = ModalModel(b, HARD, v0=75.6, basis_f_max=100.0)
-    with pytest.raises(bt.ParameterError, match=r"rings\[0\]\.I_xz"):
-        Simulation(mm)
-    Simulation(mm, unbalance=False)                  # without the unbalances it plays no part
-    system = bt.System(b, HARD, v0=75.6)
-    with pytest.raises(bt.ParameterError, match=r"rings\[0\]\.I_xz"):
-        system.simulate(0.01, basis_f_max=100.0)
-    assert not system.builds                          # refused before the modal model is built
+    mm = ModalModel(b, HARD, v0=75.6, basis_f_max=400.0)
+    Om, om, F0 = mm.Omega, 2 * math.pi * 30.0, 2000.0
+    sim = Simulation(mm, hertz="linear", creep="linear", parametric=False, unbalance=True,
+                     lateral=False, force=lambda t: {"ws1/phi@wheel1": F0 * math.cos(om * t)})
+    assert len(sim.dynamic_unbalances) == 4
+    D = np.zeros((mm.N, mm.N), dtype=complex)
+    for _, _, ph, _, ephi, epsi in sim.dynamic_unbalances:
+        B = np.vstack([ephi, epsi])
+        D += a * B.T @ np.array([[-1j, -1.0], [-1.0, 1j]]) @ B * np.exp(2j * ph)
+    R1 = np.linalg.solve(mm.dynamic_matrix(om), F0 * mm.shape("ws1/phi@wheel1"))
+    V = 1j * om * R1
+    lines = [(om, R1)]
+    for nu, X in ((2 * Om + om, V), (2 * Om - om, np.conj(V))):
+        lines.append((nu, np.linalg.solve(mm.dynamic_matrix(nu), -1j * nu * 0.5 * D @ X)))
+
+    def predicted(t, which=slice(None)):
+        return sum(np.real(np.outer(R, np.exp(1j * nu * t))) for nu, R in lines[which])
+
+    def rate(t):
+        return sum(np.real(np.outer(1j * nu * R, np.exp(1j * nu * t))) for nu, R in lines)
+
+    y0 = np.concatenate([predicted(np.zeros(1))[:, 0], rate(np.zeros(1))[:, 0]])
+    res = sim.run(0.05, y0=y0, rtol=1e-9, n_out=201)
+    assert res.success
+    side = predicted(res.t, slice(1, None))
+    assert np.max(np.abs(side)) > 1e-3 * np.max(np.abs(predicted(res.t, slice(0, 1))))
+    err = res.r - predicted(res.t, slice(0, 1)) - side
+    assert np.max(np.abs(err)) < 0.01 * np.max(np.abs(side))
 
 
 def test_kinematic_coupling_curving_state_mirror_and_angle_of_attack(modal):

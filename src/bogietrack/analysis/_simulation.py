@@ -60,8 +60,7 @@ from .._faults import contact_fault
 from .._progress import Reporter
 from ..defaults import WHEELS as WHEEL_NAMES
 from .._threads import limited
-from .._validation import (ParameterError, check_bool, check_curve, check_dynamic_unbalance, check_number,
-                           check_run, checked_function,
+from .._validation import (ParameterError, check_bool, check_curve, check_number, check_run, checked_function,
                            checked_loads)
 from ._modal_equations import RAIL_UNDER, WHEELS, ModalModel
 from ..track import DOF_NAMES
@@ -518,9 +517,8 @@ class Simulation:
                               mm.shape(f"{name}/u@{lab}"), mm.shape(f"{name}/w@{lab}"),
                               mm.shape(f"{name}/theta@{lab}")))
         self._unb = rings
-        # dynamic unbalances (3.2)_7: products of inertia I_xy, I_yz of the rings
-        dyn = []
-        check_dynamic_unbalance(bogie.wheelset.rings, self.unbalance)
+        # dynamic unbalances (3.2)_7: products of inertia I_xy, I_yz, I_xz of the rings
+        dyn, xz = [], []
         for l, name in enumerate(("ws1", "ws2")):
             for k, r in enumerate(bogie.wheelset.rings):
                 if r.I_xy == 0.0 and r.I_yz == 0.0 and r.I_xz == 0.0:
@@ -530,7 +528,9 @@ class Simulation:
                             r.unbalance_phase + (bogie.unbalance_phase_offset if l else 0.0),
                             mm.shape(f"{name}/theta@{lab}"), mm.shape(f"{name}/phi@{lab}"),
                             mm.shape(f"{name}/psi@{lab}")))
+                xz.append(r.I_xz)
         self.dynamic_unbalances = dyn
+        self.D_xz = np.array(xz)
         if dyn:
             self.D_xy = np.array([d[0] for d in dyn])
             self.D_yz = np.array([d[1] for d in dyn])
@@ -724,6 +724,10 @@ class Simulation:
         f += coef @ self._G
         if self.unbalance and self.dynamic_unbalances:
             f += self._dynamic_unbalance(t, r, rd)
+            if np.any(self.D_xz):
+                dM, fx = self._rotating_inertia(t, r, rd)
+                M = (self._eye if M is None else M) + dM
+                f += fx
         if self.force is not None:
             for ref, a in self.force(t).items():
                 f += float(a) * self.modal.shape(ref)
@@ -884,14 +888,41 @@ class Simulation:
         on the ring rotation phi (vertical plane) and
         ``-(Omega + theta')^2 (I_yz sin Theta + I_xy cos Theta)`` on psi.  The terms
         with ``theta''`` and the counterpart in (3.2)_8 are of second order and left
-        out; a non-zero ``I_xz`` (the term with the ring's own angular velocity) is
-        refused (docs/model.md).
+        out (docs/model.md); the ``I_xz`` term is :meth:`_rotating_inertia`.
         """
         ang = self.Omega * t + self.D_t @ r + self.D_ph
         w2 = (self.Omega + self.D_t @ rd) ** 2
         s, c = np.sin(ang), np.cos(ang)
         return (w2 * (self.D_yz * c - self.D_xy * s)) @ self.D_phi \
             - (w2 * (self.D_yz * s + self.D_xy * c)) @ self.D_psi
+
+    def _rotating_inertia(self, t, r, rd):
+        """The ``I_xz`` term of (3.2)_7: mass matrix and velocity force of the turning anisotropy.
+
+        ``d/dt[j I_xz conj(phi') exp(2j Theta)]`` on the ring rotation ``phi = phi_v + j psi``
+        is ``d/dt(M_xz q')`` with ``q = (phi_v, psi)`` and
+        ``M_xz = I_xz [[sin 2Theta, -cos 2Theta], [-cos 2Theta, -sin 2Theta]]``: a diametral
+        inertia larger by ``I_xz`` in one direction and smaller in the other, turning with
+        the ring (``Theta = Omega t + theta + Delta``).  It enters the left-hand side as the
+        mass ``M_xz`` and the velocity term ``(dM_xz/dt) q'`` with
+        ``dM_xz/dt = 2 Theta' I_xz [[cos 2Theta, sin 2Theta], [sin 2Theta, -cos 2Theta]]``.
+
+        Returns
+        -------
+        dM : ndarray (N, N)
+            Modal mass added.
+        f : ndarray (N,)
+            Modal force ``-(dM_xz/dt) q'``.
+        """
+        a = self.D_xz
+        ang = 2.0 * (self.Omega * t + self.D_t @ r + self.D_ph)
+        s2, c2 = a * np.sin(ang), a * np.cos(ang)
+        P, S = self.D_phi, self.D_psi                     # (rings, N) shapes of phi_v and psi
+        dM = (P.T * s2) @ P - (P.T * c2) @ S - (S.T * c2) @ P - (S.T * s2) @ S
+        w2 = 2.0 * (self.Omega + self.D_t @ rd)
+        vp, vs = P @ rd, S @ rd
+        f = -(w2 * (c2 * vp + s2 * vs)) @ P - (w2 * (s2 * vp - c2 * vs)) @ S
+        return dM, f
 
     def _report_nonfinite(self, t):
         if self._nonfinite_t is None:
