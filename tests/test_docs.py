@@ -81,3 +81,35 @@ def test_readme_commands_match_ci():
     test_cmd = re.search(r"## Run the tests\n\n```bash\n(.*?)\n```", readme, re.S).group(1).strip()
     ci = (ROOT / ".ci" / "run").read_text()
     assert test_cmd in ci, ".ci/run must run exactly the README's test command"
+
+
+def _resolves(path):
+    """A dotted ``bogietrack...`` path names a module, an attribute, or an instance attribute
+    that the class sets in its own source (``self.<name> =``)."""
+    import re
+
+    parts = path.split(".")
+    for i in range(len(parts), 0, -1):
+        try:
+            obj = importlib.import_module(".".join(parts[:i]))
+        except ImportError:
+            continue
+        for p in parts[i:]:
+            if hasattr(obj, p):
+                obj = getattr(obj, p)
+            elif inspect.isclass(obj) and re.search(rf"self\.{p}\s*=", inspect.getsource(obj)):
+                return True
+            else:
+                return False
+        return True
+    return False
+
+
+def test_dotted_paths_in_the_docs_exist():
+    """Every `bogietrack.<...>` path written in the README and docs/*.md is importable."""
+    import re
+
+    pat = re.compile(r"`(bogietrack(?:\.[A-Za-z_][A-Za-z0-9_]*)+)")
+    bad = sorted({f"{f.name}: {m.group(1)}" for f in [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
+                  for m in pat.finditer(f.read_text()) if not _resolves(m.group(1))})
+    assert not bad, bad
