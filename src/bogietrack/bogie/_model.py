@@ -278,7 +278,7 @@ class NaturalMode:
 
 
 def _whirl_or_planar(asm, x, tol=1e-3):
-    """Whirl sense of :func:`bogietrack.modes.whirl_sense`, or ``None`` for a (nearly) planar mode.
+    """Whirl sense of :func:`bogietrack.numerics.whirl_sense`, or ``None`` for a (nearly) planar mode.
 
     A mode is planar when ``|sum m Im(U conj W)| < tol sum m (|U|^2 + |W|^2)/2`` over the
     wheelset nodes (orbit ellipses degenerate to lines, e.g. the rigid modes 1-9).
