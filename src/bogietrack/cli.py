@@ -560,7 +560,9 @@ def _cmd_simulate(args):
                         f"  slip mean {s['slip']['mean'][k]:.3f} max {s['slip']['max'][k]:.3f}")
                 if "Fy" in s and i.get("lateral"):
                     line += (f" (x {s['slip_x']['mean'][k]:.3f}, y {s['slip_y']['mean'][k]:.3f}, "
-                             f"spin {s['slip_spin']['mean'][k]:.3f})  Fy "
+                             f"spin {s['slip_spin']['mean'][k]:.3f}; without spin mean "
+                             f"{s['slip_translational']['mean'][k]:.3f} max "
+                             f"{s['slip_translational']['max'][k]:.3f})  Fy "
                              f"{(s['Fy']['mean'][k] + s['F_flange']['mean'][k]) / 1e3:6.2f} kN"
                              f"  flange {100 * s['flange']['fraction'][k]:3.0f} %")
                 print(line)
