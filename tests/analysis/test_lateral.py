@@ -459,6 +459,67 @@ def test_rotating_inertia_I_xz_matches_harmonic_balance():
     assert np.max(np.abs(err)) < 0.01 * np.max(np.abs(side))
 
 
+def test_dynamic_unbalance_torsion_coupling_matches_harmonic_balance():
+    """I_yz, I_xy with a torsional vibration: the sidebands Omega +- omega of (3.2)_7-_8.
+
+    A harmonic torque at omega on ws1's left wheel makes the rings turn by theta(t); with
+    ``Theta = Omega t + theta + Delta`` the rotating moment ``(Omega + theta')^2 g(Theta)``,
+    ``g = (I_yz - j I_xy) exp(-j Theta)``, and the mass coupling ``I_y theta''`` on the
+    tilt and ``Re[conj(I_y) phi'']`` on the torsion give, to first order in the products
+    of inertia, the tilt moment phasors ``(j/2) conj(c) (Omega +- omega)^2 Th (p + j s)``
+    (``Th`` the ring's torsion phasor, conjugated for the lower line) and the torsion
+    phasors ``(j/2) omega^2 conj(c) (P + j S) t`` at ``Omega +- omega``, with
+    ``c = (I_yz - j I_xy) exp(-j Delta)`` (independent first-order harmonic balance, solved
+    with H(nu) of the modal model).  Linear contact, vertical model, started on the
+    predicted state.  The runs with +T0 and -T0 are halved in their difference, which
+    removes the line at Omega and its second-order terms (even in T0); what is left minus
+    the line at omega equals the sidebands to 1 % (the rest: second order, I / J = 4e-4;
+    measured 0.04 %; without the mass coupling 25 %, without the 2 Omega theta' term 113 %).
+    """
+    ixy, iyz = 0.003, 0.01
+    rings = tuple(dataclasses.replace(r, I_yz=iyz, I_xy=ixy, eccentricity=0.0) if r.kind == "wheel"
+                  else dataclasses.replace(r, eccentricity=0.0) for r in BOGIE.wheelset.rings)
+    b = dataclasses.replace(BOGIE, wheelset=dataclasses.replace(BOGIE.wheelset, rings=rings))
+    mm = ModalModel(b, HARD, v0=75.6, basis_f_max=400.0)
+    Om, om, T0 = mm.Omega, 2 * math.pi * 11.0, 4000.0
+    ref = "ws1/theta@wheel1"
+    R0 = np.linalg.solve(mm.dynamic_matrix(om), T0 * mm.shape(ref))
+    dyn = Simulation(mm, hertz="linear", creep="linear", parametric=False, unbalance=True,
+                     lateral=False).dynamic_unbalances
+    h = np.zeros(mm.N, dtype=complex)
+    up, lo = np.zeros(mm.N, dtype=complex), np.zeros(mm.N, dtype=complex)
+    for ixy_k, iyz_k, ph, et, ephi, epsi in dyn:
+        cc = np.conj((iyz_k - 1j * ixy_k) * np.exp(-1j * ph))
+        Th, P, S = et @ R0, ephi @ R0, epsi @ R0
+        h += Om ** 2 * cc * (ephi + 1j * epsi)
+        up += 0.5j * cc * ((Om + om) ** 2 * Th * (ephi + 1j * epsi) + om ** 2 * (P + 1j * S) * et)
+        lo += 0.5j * cc * ((Om - om) ** 2 * np.conj(Th) * (ephi + 1j * epsi)
+                           + om ** 2 * (np.conj(P) + 1j * np.conj(S)) * et)
+    line_om = [(Om, np.linalg.solve(mm.dynamic_matrix(Om), h))]
+    side = [(Om + om, np.linalg.solve(mm.dynamic_matrix(Om + om), up)),
+            (Om - om, np.linalg.solve(mm.dynamic_matrix(Om - om), lo))]
+
+    def lines(ls, t, d=0, sign=1.0):
+        return sum(np.real(np.outer((1j * nu) ** d * R, np.exp(1j * nu * t))) for nu, R in ls) * sign
+
+    runs = []
+    for sg in (1.0, -1.0):
+        sim = Simulation(mm, hertz="linear", creep="linear", parametric=False, unbalance=True,
+                         lateral=False, force=lambda t, sg=sg: {ref: sg * T0 * math.cos(om * t)})
+        z = np.zeros(1)
+        odd = [(om, R0)] + side
+        y0 = np.concatenate([(lines(odd, z, 0, sg) + lines(line_om, z))[:, 0],
+                             (lines(odd, z, 1, sg) + lines(line_om, z, 1))[:, 0]])
+        res = sim.run(0.06, y0=y0, rtol=1e-10, n_out=241)
+        assert res.success
+        runs.append(res)
+    t = runs[0].t
+    odd_part = 0.5 * (runs[0].r - runs[1].r)
+    sb = lines(side, t)
+    err = odd_part - lines([(om, R0)], t) - sb
+    assert np.max(np.abs(err)) < 0.01 * np.max(np.abs(sb)), np.max(np.abs(err)) / np.max(np.abs(sb))
+
+
 def test_kinematic_coupling_curving_state_mirror_and_angle_of_attack(modal):
     """With the kinematic coupling the static curving state is mirrored too, and the leading
     and trailing wheelsets differ (angle of attack +-b/R0); the net load is still balanced."""
