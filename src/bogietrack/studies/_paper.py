@@ -266,6 +266,14 @@ def paper_report(out, level="quick", progress=None):
             figs[n]["rows"].append(_row("spectral lines of Q, ws1 right", None,
                                         ", ".join(f"{f:g}" for f in s["Q"]["dominant_hz"][1]), "Hz",
                                         f"rounded to the resolution {s['Q']['resolution_hz']:.3g} Hz"))
+        if n in (10, 11, 12) and s:
+            amp = s["Q"]["amplitude"]
+            larger = "ws1" if amp[0] + amp[1] > amp[2] + amp[3] else "ws2"
+            figs[n]["rows"].append(_row("wheelset with the larger Q fluctuation (\"pressed down\")",
+                                        "ws2" if n == 12 else "ws1", larger, "",
+                                        "Q amplitude ws1 left, right / ws2 left, right: " + ", ".join(
+                                            f"{a / 1e3:.2f}" for a in amp) + " kN; the mean loads of the "
+                                        "wheelsets are equal in this model (docs/simulation.md)"))
         if n in (9, 10) and s and res.slip_translational is not None and res.window(t_from).sum() > 16:
             f_om = i["unbalance_frequency_hz"]
             for name, label in (("slip_translational", "translational resultant"),
