@@ -226,3 +226,16 @@ def test_simulate_refuses_a_bad_excitation_naming_its_flag(capsys, flag, value, 
     assert code == 2 and out == "" and len(err.strip().splitlines()) == 1
     assert all(w in err for w in words), err
     assert "np.float64" not in err
+
+
+@pytest.mark.parametrize("v0", ["0.0", "-5", "130", "40:130:3"])
+def test_sweep_refuses_a_bad_speed_grid_before_any_work(v0, tmp_path, monkeypatch, capsys):
+    """The sweep's grid is checked before the sweep starts (found by the options fuzz: --v0 0.0)."""
+    calls = []
+    import bogietrack.studies
+
+    monkeypatch.setattr(bogietrack.studies, "run_sweep", lambda *a, **k: calls.append(a))
+    monkeypatch.chdir(tmp_path)
+    assert main(["sweep", "--out", "d", "--v0", v0]) == 2
+    assert not calls and not (tmp_path / "d").exists()
+    assert "v0" in capsys.readouterr().err

@@ -786,14 +786,16 @@ def _roughness_from_args(args):
 def _cmd_sweep(args):
     import math
 
-    from .studies import run_sweep
+    from .studies import run_sweep, sweep_grid
 
     radii = [math.inf] if not args.curve_radius else [
         math.inf if str(r).lower() in ("inf", "straight") else float(r) for r in args.curve_radius]
     opts = {"parametric": not args.no_parametric, "unbalance": not args.no_unbalance,
             "hertz": args.hertz, "creep": args.creep}
-    res = run_sweep(args.out, _grid(args.v0, "--v0"), track=args.track, curve_radius=radii,
-                    cant=_grid(args.cant, "--cant"), amplitude=_grid(args.amplitude, "--amplitude"),
+    v0, cant, amplitude = _grid(args.v0, "--v0"), _grid(args.cant, "--cant"), _grid(args.amplitude, "--amplitude")
+    sweep_grid(v0, args.track, radii, cant, amplitude)     # the grid's checks, before any work
+    res = run_sweep(args.out, v0, track=args.track, curve_radius=radii,
+                    cant=cant, amplitude=amplitude,
                     bogie=args.bogie, excitations=_excitations_from_args(args), t_end=args.t_end,
                     t_from=args.t_from, basis_f_max=args.basis_fmax,
                     run={"method": args.method, "rtol": args.rtol}, options=opts,
