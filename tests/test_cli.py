@@ -141,6 +141,8 @@ def test_terminal_lines_are_throttled_verbose_gets_every_event(monkeypatch, caps
         assert code == 130 and len(lines) == n
         assert lines[0].startswith("simulate: t = 0 s  (0 % of 0.2 s)  0.0 s") and "(100 % of 0.2 s)" in lines[-1]
         assert ("        d" in err.splitlines()) == bool(flags)
+        if not flags:                                             # the terminal's lines end in a bar
+            assert lines[0].endswith("[" + "." * 20 + "]") and lines[-1].endswith("[" + "#" * 20 + "]")
     code, _, err = run(capsys, "sweep", "--out", "x", "--v0", "40")
     assert code == 130 and err == "[1/4] v0=40 done  10 s, ~30 s left\n"
 

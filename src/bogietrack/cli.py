@@ -636,7 +636,8 @@ class _Progress:
     library task (``task``: ``simulate``, ``modes``, ``identify-track``,
     ``identify-bogie``; see ``bogietrack._progress``) print one line each under
     ``-v``, with their ``detail``; without ``-v`` at most one line every
-    ``interval`` seconds per task, besides its first and last.
+    ``interval`` seconds per task, besides its first and last, each with a bar of
+    how far the task is.
     """
 
     def __init__(self, args, interval=2.0):
@@ -685,6 +686,9 @@ class _Progress:
             eta = el / done * (tot - done)
         left = f", ~{eta:.0f} s left" if eta is not None and not last and done > 0 else ""
         line = f"{task}: {event['key']}{where}  {el:.1f} s{left}"
+        if tot and not self.verbose:                  # a bar on the terminal's throttled lines
+            k = int(round(20 * min(max(done / tot, 0.0), 1.0)))
+            line += f"  [{'#' * k}{'.' * (20 - k)}]"
         if self.verbose and event.get("detail"):
             line += f"\n        {event['detail']}"
         return line
