@@ -301,16 +301,11 @@ def _modes_from_block(block, asm, roots, md):
     """Mode objects (gamma^2 = 1) for the roots of one symmetry block."""
     spinning = bool(np.any(gyroscopic_matrix(asm) != 0))
     out = []
-    om, mult = roots.omega, roots.multiplicity
-    i = 0
-    while i < len(om):
-        m = int(mult[i])
-        w = float(np.mean(om[i:i + m]))
+    for w, m in roots.clusters():
         X = mass_gram_schmidt(md, block.null_vectors(w, m), w)
         for a in range(m):
             x, g2 = finish_vector(md, X[:, a], w, spinning)
             out.append(Mode(w, x, g2, m, _whirl_or_planar(asm, x) if spinning else None))
-        i += m
     return out
 
 
@@ -376,11 +371,7 @@ def _whirl_rows(block, asm, roots, md):
     """
     spinning = bool(np.any(gyroscopic_matrix(asm) != 0))
     out = []
-    om, mult = roots.omega, roots.multiplicity
-    i = 0
-    while i < len(om):
-        m = int(mult[i])
-        w = float(np.mean(om[i:i + m]))
+    for w, m in roots.clusters():
         X = block.null_vectors(w, m)
         if m > 1:
             X = mass_gram_schmidt(md, X, w)
@@ -389,7 +380,6 @@ def _whirl_rows(block, asm, roots, md):
             j = int(np.argmax(np.abs(x)))
             x = x * (np.abs(x[j]) / x[j])
             out.append((w, _whirl_or_planar(asm, x) if spinning else None))
-        i += m
     return out
 
 

@@ -230,7 +230,6 @@ class Assembly(WWCount):
         """``J0(omega)``: sum over the components (attachments are discrete)."""
         return int(sum(c.clamped_count(omega) for c in self.components.values()))
 
-
     def pole_free_determinant(self, omega):
         """Pole-free characteristic function ``f(omega) = det(S D S) prod_e Delta_e(omega)``.
 
@@ -268,12 +267,11 @@ class Assembly(WWCount):
             M[s, s] += m
             if g is not None:
                 G[s, s] += g
-        for idx, a in zip(self.attachment_indices, self.attachments):
-            ix = np.ix_(idx, idx)
-            K[ix] += a.K
-            M[ix] += a.M
-            if a.G is not None:
-                G[ix] += a.G
+        Ka, Ma, Ga = self._attachment_matrices()
+        K += Ka
+        M += Ma
+        if Ga is not None:
+            G += Ga
         return K, M, G
 
     # -- roots and modes

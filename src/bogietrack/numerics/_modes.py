@@ -235,14 +235,10 @@ def compute_modes(assembly, roots, normalise=True):
     list of Mode
     """
     modes = []
-    om, mult = roots.omega, roots.multiplicity
-    i = 0
     G = gyroscopic_matrix(assembly)
     spinning = np.any(G != 0)
     md_ = ModeData(assembly)
-    while i < len(om):
-        m = int(mult[i])
-        w = float(np.mean(om[i:i + m]))
+    for w, m in roots.clusters():
         X = assembly.null_vectors(w, m)
         if m > 1:
             plane = np.concatenate([c.plane for c in assembly.components.values()]
@@ -255,7 +251,6 @@ def compute_modes(assembly, roots, normalise=True):
         for a in range(m):
             x, g2 = finish_vector(md_, X[:, a], w, spinning, normalise)
             modes.append(Mode(w, x, g2, m, whirl_sense(assembly, x) if spinning else None))
-        i += m
     return modes
 
 

@@ -184,6 +184,22 @@ class RootResult:
         """Natural frequencies in Hz."""
         return self.omega / (2 * math.pi)
 
+    def clusters(self):
+        """The distinct natural frequencies, each with its multiplicity.
+
+        Returns
+        -------
+        list of (float, int)
+            ``(omega, m)``: the mean of a cluster of ``m`` equal roots (rad/s), in
+            ascending order; a multiple root once.
+        """
+        out, i = [], 0
+        while i < len(self.omega):
+            m = int(self.multiplicity[i])
+            out.append((float(np.mean(self.omega[i:i + m])), m))
+            i += m
+        return out
+
 
 def _brent(f, xa, xb, fa, fb, xtol, rtol, maxiter):
     """Brent's root finder on ``[xa, xb]`` with the end values ``fa, fb`` already known.
