@@ -291,6 +291,10 @@ def _check_args(args):
         if args.table:
             check_output_path("--table", args.table)
         _check_distinct(args, ("--out", "out"), ("--table", "table"))
+    if c == "sweep":  # the grids (the sweep checks the rest itself before any work)
+        args.v0_grid = [_num("--v0", v, 0.0, 120.0, low_open=True) for v in _grid(args.v0, "--v0")]
+        args.cant_grid = _grid(args.cant, "--cant")
+        args.amplitude_grid = _grid(args.amplitude, "--amplitude")
 
 
 def _cmd_presets(args):
@@ -790,16 +794,14 @@ def _roughness_from_args(args):
 def _cmd_sweep(args):
     import math
 
-    from .studies import run_sweep, sweep_grid
+    from .studies import run_sweep
 
     radii = [math.inf] if not args.curve_radius else [
         math.inf if str(r).lower() in ("inf", "straight") else float(r) for r in args.curve_radius]
     opts = {"parametric": not args.no_parametric, "unbalance": not args.no_unbalance,
             "hertz": args.hertz, "creep": args.creep}
-    v0, cant, amplitude = _grid(args.v0, "--v0"), _grid(args.cant, "--cant"), _grid(args.amplitude, "--amplitude")
-    sweep_grid(v0, args.track, radii, cant, amplitude)     # the grid's checks, before any work
-    res = run_sweep(args.out, v0, track=args.track, curve_radius=radii,
-                    cant=cant, amplitude=amplitude,
+    res = run_sweep(args.out, args.v0_grid, track=args.track, curve_radius=radii,
+                    cant=args.cant_grid, amplitude=args.amplitude_grid,
                     bogie=args.bogie, excitations=_excitations_from_args(args), t_end=args.t_end,
                     t_from=args.t_from, basis_f_max=args.basis_fmax,
                     run={"method": args.method, "rtol": args.rtol}, options=opts,
