@@ -723,10 +723,9 @@ class Simulation:
             M = (self._eye if M is None else M) + P + P.T
         f += coef @ self._G
         if self.unbalance and self.dynamic_unbalances:
-            f += self._dynamic_unbalance(t, r, rd)
-            dM, fx = self._rotating_inertia(t, r, rd)
+            fd, dM = self._dynamic_unbalance(t, r, rd)
+            f += fd
             M = (self._eye if M is None else M) + dM
-            f += fx
         if self.force is not None:
             for ref, a in self.force(t).items():
                 f += float(a) * self.modal.shape(ref)
@@ -879,66 +878,53 @@ class Simulation:
         return P
 
     def _dynamic_unbalance(self, t, r, rd):
-        """Generalized force of the dynamic unbalances, leading term of (3.2)_7.
+        """Generalized force and mass of the dynamic unbalances, (3.2)_7-(3.2)_8.
 
-        The moment ``d/dt[I_y(t) (Omega + theta')]`` on the ring, with
-        ``I_y = I_yz exp(j(pi/2 - Theta)) + I_xy exp(-j Theta)``, is
-        ``-j (Omega + theta')^2 I_y``: ``(Omega + theta')^2 (I_yz cos Theta - I_xy sin Theta)``
-        on the ring rotation phi (vertical plane) and
-        ``-(Omega + theta')^2 (I_yz sin Theta + I_xy cos Theta)`` on psi.  The terms
-        with ``theta''``, the counterpart in (3.2)_8 and the ``I_xz`` term are
-        :meth:`_rotating_inertia`.
-        """
-        ang = self.Omega * t + self.D_t @ r + self.D_ph
-        w2 = (self.Omega + self.D_t @ rd) ** 2
-        s, c = np.sin(ang), np.cos(ang)
-        return (w2 * (self.D_yz * c - self.D_xy * s)) @ self.D_phi \
-            - (w2 * (self.D_yz * s + self.D_xy * c)) @ self.D_psi
+        With ``Theta = Omega t + theta + Delta`` at each ring and
+        ``I_y = I_yz exp(j(pi/2 - Theta)) + I_xy exp(-j Theta)``:
 
-    def _rotating_inertia(self, t, r, rd):
-        """The inertia terms of the dynamic unbalances beside the rotating moment.
-
-        * The ``theta''`` term of (3.2)_7, ``I_y(t) theta''`` on the ring rotation
-          ``phi = phi_v + j psi``, and its counterpart in (3.2)_8,
-          ``Re[conj(I_y) phi'']`` on the torsion at the ring: the symmetric mass
-          coupling ``-Re I_y``, ``-Im I_y`` between ``(phi_v, psi)`` and ``theta``.
-          (3.2)_8 as printed, ``-d/dt{Re I_y Re phi' + Im I_y Im phi'}``, also holds a
-          velocity term ``Theta' (Im I_y phi_v' - Re I_y psi')``; the Lagrangian whose
-          tilt equations are (3.2)_7, ``T = -Theta' Re[conj(I_y) phi']``, cancels it by
-          ``dT/dtheta``, so it is left out (docs/model.md).
-        * The ``I_xz`` term of (3.2)_7, ``d/dt[j I_xz conj(phi') exp(2j Theta)]`` =
+        * the rotating moment, ``d/dt[I_y (Omega + theta')]`` without its
+          ``theta''`` part, ``-j (Omega + theta')^2 I_y`` on the ring rotation
+          ``phi = phi_v + j psi``;
+        * the ``theta''`` term of (3.2)_7, ``I_y theta''``, and its counterpart in
+          (3.2)_8, ``Re[conj(I_y) phi'']`` on the torsion at the ring: the symmetric
+          mass coupling ``-Re I_y``, ``-Im I_y`` between ``(phi_v, psi)`` and
+          ``theta``.  (3.2)_8 as printed, ``-d/dt{Re I_y Re phi' + Im I_y Im phi'}``,
+          also holds a velocity term ``Theta' (Im I_y phi_v' - Re I_y psi')``; the
+          Lagrangian whose tilt equations are (3.2)_7, ``T = -Theta' Re[conj(I_y) phi']``,
+          cancels it by ``dT/dtheta``, so it is left out (docs/model.md);
+        * the ``I_xz`` term of (3.2)_7, ``d/dt[j I_xz conj(phi') exp(2j Theta)]`` =
           ``d/dt(M_xz q')`` with ``q = (phi_v, psi)`` and
-          ``M_xz = I_xz [[sin 2Theta, -cos 2Theta], [-cos 2Theta, -sin 2Theta]]``: a
-          diametral inertia larger by ``I_xz`` in one direction and smaller in the other,
-          turning with the ring; the mass ``M_xz`` and the velocity term
+          ``M_xz = I_xz [[sin 2Theta, -cos 2Theta], [-cos 2Theta, -sin 2Theta]]`` (a
+          diametral inertia larger by ``I_xz`` in one direction and smaller in the
+          other, turning with the ring): the mass ``M_xz`` and the velocity term
           ``(dM_xz/dt) q'``, ``dM_xz/dt = 2 Theta' I_xz [[cos 2Theta, sin 2Theta],
           [sin 2Theta, -cos 2Theta]]``.
 
-        ``Theta = Omega t + theta + Delta`` at each ring.
-
         Returns
         -------
+        f : ndarray (N,)
+            Modal force (rotating moment and ``-(dM_xz/dt) q'``).
         dM : ndarray (N, N)
             Modal mass added (symmetric).
-        f : ndarray (N,)
-            Modal force ``-(dM_xz/dt) q'``.
         """
         P, S, T = self.D_phi, self.D_psi, self.D_t       # (rings, N) shapes of phi_v, psi, theta
         ang = self.Omega * t + T @ r + self.D_ph
+        rate = self.Omega + T @ rd
         sn, cs = np.sin(ang), np.cos(ang)
         re_i = self.D_yz * sn + self.D_xy * cs           # I_y = (j I_yz + I_xy) exp(-j Theta)
         im_i = self.D_yz * cs - self.D_xy * sn
+        w2 = rate ** 2
+        f = (w2 * im_i) @ P - (w2 * re_i) @ S            # -j Theta'^2 I_y on (phi_v, psi)
         A = (P.T * re_i) @ T + (S.T * im_i) @ T
         dM = -(A + A.T)
-        f = np.zeros(self.N)
         if np.any(self.D_xz):
             a = self.D_xz
             s2, c2 = a * np.sin(2.0 * ang), a * np.cos(2.0 * ang)
             dM += (P.T * s2) @ P - (P.T * c2) @ S - (S.T * c2) @ P - (S.T * s2) @ S
-            w2 = 2.0 * (self.Omega + T @ rd)
             vp, vs = P @ rd, S @ rd
-            f = -(w2 * (c2 * vp + s2 * vs)) @ P - (w2 * (s2 * vp - c2 * vs)) @ S
-        return dM, f
+            f -= (2.0 * rate * (c2 * vp + s2 * vs)) @ P + (2.0 * rate * (s2 * vp - c2 * vs)) @ S
+        return f, dM
 
     def _report_nonfinite(self, t):
         if self._nonfinite_t is None:
