@@ -107,11 +107,7 @@ class TrackResult(Result):
             marks = self.reference_resonances_hz or self.resonances_hz
             for f in marks[di]["between_sleepers"]:
                 ax[0, j].axvline(f, color="0.8", lw=0.8, zorder=0)
-            ax[0, j].set_title(f"{self.name} track, {di} receptance")
-            ax[0, j].set_ylabel("|receptance| (m/N)")
-            ax[1, j].set_ylabel("phase (deg)")
-            ax[1, j].set_xlabel("frequency (Hz)")
-            ax[1, j].set_ylim(-185, 5)
+            _label_receptance_axes(ax[:, j], f"{self.name} track, {di} receptance")
         legend_above(fig, ax, ncol=3)
 
 
@@ -179,9 +175,14 @@ class TracksComparison(Result):
                     ax[0, j].semilogy(r.freqs, np.abs(a), color=c, ls=lss[i % 4], label=lab)
                     ax[1, j].plot(r.freqs, np.degrees(np.angle(a)), color=c, ls=lss[i % 4], label=lab)
         for j, di in enumerate(_DIRS):
-            ax[0, j].set_title(f"{di} receptance of the tracks (cushion model)")
-            ax[0, j].set_ylabel("|receptance| (m/N)")
-            ax[1, j].set_ylabel("phase (deg)")
-            ax[1, j].set_xlabel("frequency (Hz)")
-            ax[1, j].set_ylim(-185, 5)
+            _label_receptance_axes(ax[:, j], f"{di} receptance of the tracks (cushion model)")
         legend_above(fig, ax, ncol=3)
+
+
+def _label_receptance_axes(column, title):
+    """Title, labels and phase range of one (magnitude, phase) column of a receptance figure."""
+    column[0].set_title(title)
+    column[0].set_ylabel("|receptance| (m/N)")
+    column[1].set_ylabel("phase (deg)")
+    column[1].set_xlabel("frequency (Hz)")
+    column[1].set_ylim(-185, 5)
