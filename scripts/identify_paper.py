@@ -3,11 +3,15 @@
 Run:  python scripts/identify_paper.py            (search, then write the presets and the report)
       python scripts/identify_paper.py --no-write (search only, print the parameters)
 
-The search is deterministic (fixed seeds) and takes about 20 minutes of one core
-(1271 s measured with a second job on the machine): stage 1 is a block-coordinate differential evolution of the mean vertical cushions
+The search is deterministic (fixed seeds) and takes about 30 minutes of one core
+(1790 s measured with a second job on the machine, the report included): stage 1 is a block-coordinate differential evolution of the mean vertical cushions
 against the Fig. 8 statements (:func:`bogietrack.studies.identify_fig8`), stage 2
 adds the over/between contrast and the Q amplitudes of Sec. 4.3 and, on the hard track,
-the Sec. 4.1 mode counts (:func:`bogietrack.studies.identify`).  The starting
+the Sec. 4.1 mode counts (:func:`bogietrack.studies.identify`), stage 3 refits the hard
+track with the exact pinned-pinned frequency, stage 4 the soft track against the final
+hard and very hard curves with its two largest peaks held to the paper's, stage 5 the
+very hard track against the final soft and hard ones with the height ordering weighted.
+The starting
 tracks are the reference-model presets ``<name>_reference`` (their lateral cushions,
 couplings other than ``k_cy``, rail and support data are kept).  The report
 (docs/identification-paper.json) holds the measured Fig. 8 statements, the modes
@@ -66,7 +70,26 @@ def run(log=None):
     pc, hc = ip.identify(bogie, base, s3, names=("hard",), maxiter=6, popsize=6, seed=31, log=log,
                          exact_pp=True)
     params["hard"] = dict(pc["hard"], exact_pp=1.0)
-    return params, {"stage1": h1, "stage2a": ha, "stage2b": hb, "stage3": hc}
+    # stage 4: soft again, against the final hard and very hard curves (stage 3 moved the
+    # hard one after soft was fitted) with the exact pinned-pinned k3 and its two largest
+    # peaks in 20-100 Hz held to the paper's 48 and 97 Hz (the explicit numbers, which also
+    # set the speed of Fig. 9; main_peaks_penalty) weighted x 10 over the band statements;
+    # the sleeper line held 25 % above the unbalance line in the linear Q estimate (at 5 %
+    # the simulation's strongest line of Q was the unbalance one)
+    s4 = {n: dict(p) for n, p in params.items()}
+    pd, hd = ip.identify(bogie, base, s4, names=("soft",), maxiter=12, popsize=7, seed=41,
+                         freqs=ip.FIG8_FREQS, log=log, exact_pp=True, peak_weight=10.0,
+                         sleeper_margin=1.25)
+    params["soft"] = dict(pd["soft"], exact_pp=1.0)
+    # stage 5: very hard again, against the final soft and hard curves, exact pinned-pinned
+    # k3, the height ordering hard > very hard > soft (the paper: "stronger damping
+    # identified in the very hard track") weighted x 10
+    s5 = {n: dict(p) for n, p in params.items()}
+    pe, he = ip.identify(bogie, base, s5, names=("very_hard",), maxiter=14, popsize=7, seed=51,
+                         freqs=ip.FIG8_FREQS, log=log, exact_pp=True, height_weight=10.0)
+    params["very_hard"] = dict(pe["very_hard"], exact_pp=1.0)
+    return params, {"stage1": h1, "stage2a": ha, "stage2b": hb, "stage3": hc, "stage4": hd,
+                    "stage5": he}
 
 
 def build_tracks(params):
@@ -191,11 +214,10 @@ def hard_peaks_reachability(bogie, base, maxiter=10, popsize=6, seed=5, log=None
         if tr is None:
             return 1e3, None, None
         y = np.abs(ip.DirectFRF(bogie, tr, ip.FIG8_V0).receptance(freqs)[ip.FIG8_OUTPUT])
-        pf, py = ip._peaks(freqs, y)
+        pf, py = ip.refined_peaks(freqs, y)
         fm = float(pf[np.argmax(py)]) if len(pf) else float(freqs[np.argmax(y)])
-        loc = min((ip.band_distance(f, *ip.FIG8_TARGETS["hard_local"]) for f in pf), default=50.0)
         mc = ip.mode_count_penalty(bogie, tr)
-        return ip.band_distance(fm, *ip.FIG8_TARGETS["hard_main"]) / 5.0 + loc / 5.0 + mc, (fm, list(pf)), mc
+        return ip.main_peaks_penalty("hard", freqs, y) + mc, (fm, list(pf)), mc
 
     def cb(xk, convergence=None):
         if log is not None:
@@ -220,6 +242,9 @@ def tables(rep):
     sp = ", ".join(f"{x:.1f}" for x in c["soft"]["peaks_hz"])
     f8.append(f"| soft peaks | 48 ± 3 and 97 ± 5 Hz | {sp} Hz (largest {c['soft']['main_hz']:.1f}) "
               f"| {_yn(c['ok_soft_peaks'])} |")
+    two = " and ".join(f"{x:.1f}" for x in c["soft"]["main_two_hz"])
+    f8.append(f"| soft: the two largest peaks in 20–100 Hz | 48 ± 3 and 97 ± 5 Hz | {two} Hz "
+              f"| {_yn(c['ok_soft_two_main_peaks'])} |")
     hp = ", ".join(f"{x:.1f}" for x in c["hard"]["peaks_hz"])
     f8.append(f"| hard largest peak | 126 ± 5 Hz | {c['hard']['main_hz']:.1f} Hz | {_yn(c['ok_hard_main'])} |")
     f8.append(f"| hard local peak | 82.5 ± 3.5 Hz | peaks {hp} Hz | {_yn(c['ok_hard_local'])} |")

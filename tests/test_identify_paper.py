@@ -107,13 +107,13 @@ def test_q_estimate_matches_simulation():
 
 
 _UNMET = "not reached by the shipped set; bounds and searches in docs/model.md (issue 10)"
-FIG8_MET = {"ok_no_peak_above_250"}
-FIG8_ALL = ("ok_soft_peaks", "ok_hard_main", "ok_hard_local", "ok_very_hard_main", "ok_heights",
+FIG8_MET = {"ok_soft_peaks", "ok_soft_two_main_peaks", "ok_heights", "ok_no_peak_above_250"}
+FIG8_ALL = ("ok_soft_peaks", "ok_soft_two_main_peaks", "ok_hard_main", "ok_hard_local", "ok_very_hard_main", "ok_heights",
             "ok_soft_above", "ok_hard_above", "ok_similar_above", "ok_no_peak_above_250")
 
 
 @pytest.mark.parametrize("key", [k if k in FIG8_MET else
-                                 pytest.param(k, marks=pytest.mark.xfail(strict=True, reason=_UNMET))
+                                 pytest.param(k, marks=pytest.mark.xfail(strict=True, raises=AssertionError, reason=_UNMET))
                                  for k in FIG8_ALL])
 def test_fig8_statement(fig8, key):
     """Each Fig. 8 statement of Sec. 4.2 on the modal FRF (fig8_checks)."""
@@ -126,7 +126,7 @@ def q_linear(tracks):
 
 
 @pytest.mark.parametrize("name", ["soft", pytest.param("hard", marks=pytest.mark.xfail(
-    strict=True, reason=_UNMET)), "very_hard"])
+    strict=True, raises=AssertionError, reason=_UNMET)), "very_hard"])
 def test_q_amplitude_and_sleeper_fundamental(q_linear, name):
     """Sec. 4.3: Q amplitude / static per wheelset in the issue's bands, v0/l_s the strongest line."""
     tot, s, u = q_linear[name]
@@ -139,7 +139,7 @@ def test_sleeper_line_is_the_fundamental_of_q(q_linear, name):
     assert np.all(s > u)
 
 
-@pytest.mark.xfail(strict=True, reason=_UNMET)
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason=_UNMET)
 def test_torque_amplitudes():
     """200 / 400 / 300 N m +/- 30 % at Omega/2pi (soft, hard, very hard): unbalance line."""
     for n, T in (("soft", 200.0), ("hard", 400.0), ("very_hard", 300.0)):
@@ -147,10 +147,7 @@ def test_torque_amplitudes():
         assert 0.7 * T <= d.unbalance_torque().max() <= 1.3 * T
 
 
-@pytest.mark.slow
-def test_identification_reproduces_presets(tmp_path):
-    """``python scripts/identify_paper.py`` regenerates the shipped presets (about 20 minutes)."""
-    import dataclasses
+def _script():
     import importlib.util
     from pathlib import Path
 
@@ -158,6 +155,15 @@ def test_identification_reproduces_presets(tmp_path):
     spec = importlib.util.spec_from_file_location("identify_paper_script", path)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
+    return mod
+
+
+@pytest.mark.slow
+def test_identification_reproduces_presets(tmp_path):
+    """``python scripts/identify_paper.py`` regenerates the shipped presets (about 30 minutes)."""
+    import dataclasses
+
+    mod = _script()
     params, _ = mod.run()
     new = mod.build_tracks(params)
 
@@ -174,3 +180,61 @@ def test_identification_reproduces_presets(tmp_path):
         assert a.keys() == b.keys()
         for k in a:  # deterministic search; allow for BLAS round-off between machines
             assert a[k] == pytest.approx(b[k], rel=1e-4), (n, k)
+
+
+def test_hard_reachability_evidence_search_runs():
+    """``python scripts/identify_paper.py --evidence-hard`` at the smallest effort.
+
+    The search itself is the evidence of docs/model.md; this checks that it runs
+    and that its reported peaks are those of the track at the reported parameters.
+    """
+    mod = _script()
+    r = mod.hard_peaks_reachability(BOGIE, bt.presets.track("hard_reference"), maxiter=1,
+                                    popsize=1, seed=5)
+    assert set(r) >= {"params", "cost", "main_hz", "peaks_hz", "mode_count_penalty", "evaluations"}
+    assert r["cost"] >= r["mode_count_penalty"] >= 0.0
+    tr = ip.track_from_vector(bt.presets.track("hard_reference"), r["params"])
+    f = np.arange(20.0, 300.0, 3.0)
+    y = np.abs(ip.DirectFRF(BOGIE, tr, ip.FIG8_V0).receptance(f)[ip.FIG8_OUTPUT])
+    pf, py = ip.refined_peaks(f, y)
+    assert r["main_hz"] == pytest.approx(float(pf[np.argmax(py)]))
+
+
+
+def _lorentz(f, peaks):
+    """A sum of resonance-like bumps ``h / (1 + ((f - f0) / 2)^2)``."""
+    return sum(h / (1.0 + ((f - f0) / 2.0) ** 2) for f0, h in peaks) + 1e-3
+
+
+@pytest.mark.parametrize("name, peaks, expected", [
+    ("soft", [(48.0, 1.0), (97.0, 0.6)], 0.0),
+    # the paper's 97 Hz peak present but not among the two largest in 20-100 Hz: 88 Hz counts
+    ("soft", [(48.0, 1.0), (88.0, 0.6), (97.0, 0.3)], (92.0 - 88.0) / 5.0),
+    ("soft", [(48.0, 1.0), (97.0, 0.6), (130.0, 2.0)], 0.0),   # above 100 Hz: not in the window
+    ("soft", [(56.0, 1.0), (97.0, 0.6)], (56.0 - 51.0) / 5.0),
+    ("hard", [(126.0, 1.0), (82.0, 0.5)], 0.0),
+    ("hard", [(110.0, 1.0), (82.0, 0.5)], (121.0 - 110.0) / 5.0),
+    ("very_hard", [(112.0, 1.0)], 0.0),
+    ("very_hard", [(82.0, 1.0), (112.0, 0.5)], (107.0 - 82.0) / 5.0),
+])
+def test_main_peaks_penalty(name, peaks, expected):
+    """Stage 4's objective: the largest peaks of one curve against the paper's frequencies."""
+    f = ip.FIG8_FREQS
+    assert ip.main_peaks_penalty(name, f, _lorentz(f, peaks)) == pytest.approx(expected, abs=0.05)
+
+
+def test_main_peaks_penalty_refuses_an_unknown_track():
+    f = ip.FIG8_FREQS
+    with pytest.raises(bt.ParameterError, match="name"):
+        ip.main_peaks_penalty("medium", f, _lorentz(f, [(50.0, 1.0)]))
+
+
+def test_q_penalty_sleeper_margin():
+    """The sleeper-passing line must exceed ``sleeper_margin`` x the unbalance line."""
+    tot, s, u = [0.14, 0.13], [0.08, 0.08], [0.07, 0.07]
+    assert ip.q_penalty("soft", tot, s, u) == 0.0
+    assert ip.q_penalty("soft", tot, s, u, sleeper_margin=1.25) == pytest.approx(
+        2 * (1.25 * 0.07 - 0.08) / 0.02)
+    # ws2 above ws1 on the soft track, and outside the band
+    assert ip.q_penalty("soft", [0.13, 0.14], s, u) == pytest.approx(0.01 / 0.01)
+    assert ip.q_penalty("soft", [0.20, 0.13], s, u) == pytest.approx(0.02 / 0.02)

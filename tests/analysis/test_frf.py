@@ -158,12 +158,9 @@ def test_fig8_statements():
     assert main == pytest.approx(48.0, abs=3.0)  # the issue-10 bar, 48 +/- 3 Hz (was 5 %)
 
 
-@pytest.mark.xfail(strict=True, reason="issue 10: the tracks identified to the paper's forced "
-                   "response give a median ratio of 3.1 above 155 Hz (the *_reference tracks 1.6); "
-                   "docs/frf.md")
 def test_fig8_similar_above_155_hz():
     """Sec. 4.2: above 155 Hz the three FRFs are "quite similar": within a factor 2 (median)."""
-    res = {n: bt.System(BOGIE, bt.presets.track(n)).frf(np.arange(1.0, 1301.0, 2.0), f_max=2000.0)
+    res = {n: bt.System(BOGIE, bt.presets.track(n)).frf(np.arange(1.0, 1301.0, 2.0), basis_f_max=2000.0)
            for n in ("soft", "hard", "very_hard")}
     sel = res["soft"].freqs > 155.0
     mags = np.array([np.abs(r.receptance["wheel"][sel]) for r in res.values()])

@@ -23,10 +23,11 @@ from ..bogie import BogieModel
 from ..numerics import Assembly, peak_indices
 from ..analysis import RAIL_UNDER, creep_damping_coefficient, discrete_damping
 from ..defaults import PAPER_SPIN
+from .._validation import ParameterError
 from ..params import Bogie, Track
 from ..track import TrackModel
 
-__all__ = ["FIG8_FREQS", "FIG8_OUTPUT", "SIM_CASES", "CONTRAST_RANGE", "PARAMS", "fig8_checks", "fig8_curves", "fig8_penalty", "mode_count_penalty", "pinned_pinned_in_range", "q_penalty", "parameter_bounds", "band_distance", "cushion_third_frequency", "unpack_parameters", "refined_peaks", "DirectFRF", "RANGES", "FIG8_TARGETS", "FIG8_V0", "vertical_cushions",
+__all__ = ["FIG8_FREQS", "FIG8_OUTPUT", "SIM_CASES", "CONTRAST_RANGE", "PARAMS", "fig8_checks", "fig8_curves", "fig8_penalty", "main_peaks_penalty", "soft_main_peaks", "mode_count_penalty", "pinned_pinned_in_range", "q_penalty", "parameter_bounds", "band_distance", "cushion_third_frequency", "unpack_parameters", "refined_peaks", "DirectFRF", "RANGES", "FIG8_TARGETS", "FIG8_V0", "vertical_cushions",
            "track_from_vector", "identify_fig8", "identify", "q_estimate", "modes_checks",
            "exact_pinned_pinned", "simulation_checks", "IDENTIFIED_TAG"]
 
@@ -54,6 +55,9 @@ FIG8_OUTPUT = 0
 #: The paper's statements on Fig. 8 (Sec. 4.2) as numbers (Hz).
 FIG8_TARGETS = {
     "soft_peaks": ((45.0, 51.0), (92.0, 102.0)),
+    # "in the frequency range 20-100 Hz ... two resonance peaks": the window of the
+    # soft curve's two largest peaks, its top widened to the 97 Hz peak's tolerance
+    "soft_main_window": (20.0, 102.0),
     "hard_main": (121.0, 131.0),
     "hard_local": (79.0, 86.0),
     "very_hard_main": (107.0, 117.0),
@@ -480,6 +484,10 @@ def fig8_checks(freqs, curves):
     s, h, v = curves["soft"], curves["hard"], curves["very_hard"]
     sp = out["soft"]["peaks_hz"]
     out["ok_soft_peaks"] = all(any(lo <= f <= hi for f in sp) for lo, hi in T["soft_peaks"])
+    two = soft_main_peaks(freqs, s)
+    out["soft"]["main_two_hz"] = two
+    out["ok_soft_two_main_peaks"] = len(two) == 2 and all(
+        lo <= f <= hi for f, (lo, hi) in zip(two, T["soft_peaks"]))
     out["ok_hard_main"] = T["hard_main"][0] <= out["hard"]["main_hz"] <= T["hard_main"][1]
     out["ok_hard_local"] = any(T["hard_local"][0] <= f <= T["hard_local"][1] for f in out["hard"]["peaks_hz"])
     out["ok_very_hard_main"] = T["very_hard_main"][0] <= out["very_hard"]["main_hz"] <= T["very_hard_main"][1]
@@ -583,6 +591,72 @@ def fig8_penalty(freqs, curves, breakdown=False):
     a = freqs > T["no_peak_above"]
     terms["no_peak_above"] = sum(3 * max(0.0, float(y[a].max() / y.max()) - 0.45) for y in curves.values())
     return terms if breakdown else float(sum(terms.values()))
+
+
+def soft_main_peaks(freqs, y):
+    """The soft curve's two largest peaks in the paper's 20-100 Hz range (Hz, ascending).
+
+    Sec. 4.2: "in this frequency range [20-100 Hz] the frequency response function
+    for the bogie-"soft" track system is characterized by two resonance peaks
+    corresponding to the frequencies 48 and 97 Hz" -- read as its two largest peaks
+    there (window :data:`FIG8_TARGETS` ``soft_main_window``).
+
+    Parameters
+    ----------
+    freqs : numpy.ndarray
+        Frequencies (Hz).
+    y : numpy.ndarray
+        ``|alpha|`` of the soft track at ``freqs``.
+
+    Returns
+    -------
+    list of float
+        Up to two frequencies, ascending.
+    """
+    lo, hi = FIG8_TARGETS["soft_main_window"]
+    sel = (freqs >= lo) & (freqs <= 300.0)
+    pf, py = refined_peaks(freqs[sel], y[sel])
+    keep = pf <= hi
+    pf, py = pf[keep], py[keep]
+    return sorted(float(f) for f in pf[np.argsort(py)[::-1][:2]])
+
+
+def main_peaks_penalty(name, freqs, y):
+    """Distance (in 5 Hz units) of one track's largest peaks from the paper's (0 when met).
+
+    soft: its two largest peaks in 20-100 Hz (:func:`soft_main_peaks`) against
+    48 +/- 3 and 97 +/- 5 Hz; hard: its largest peak against 126 +/- 5 Hz and a peak
+    at 82.5 +/- 3.5 Hz; very hard: its largest peak against 112 +/- 5 Hz
+    (:data:`FIG8_TARGETS`; the last two as in :func:`fig8_penalty`).
+
+    Parameters
+    ----------
+    name : str
+        ``"soft"``, ``"hard"`` or ``"very_hard"``.
+    freqs : numpy.ndarray
+        Frequencies (Hz).
+    y : numpy.ndarray
+        ``|alpha|`` of that track at ``freqs``.
+
+    Returns
+    -------
+    float
+    """
+    T = FIG8_TARGETS
+    if name == "soft":
+        pk = soft_main_peaks(freqs, y)
+        if len(pk) < 2:
+            return 10.0
+        return sum(band_distance(f, *band) for f, band in zip(pk, T["soft_peaks"])) / 5.0
+    sel = (freqs >= 20.0) & (freqs <= 300.0)
+    pf, py = refined_peaks(freqs[sel], y[sel])
+    fm = float(pf[np.argmax(py)]) if len(pf) else float(freqs[sel][np.argmax(y[sel])])
+    if name == "hard":
+        local = min((band_distance(f, *T["hard_local"]) for f in pf), default=50.0)
+        return (band_distance(fm, *T["hard_main"]) + local) / 5.0
+    if name == "very_hard":
+        return band_distance(fm, *T["very_hard_main"]) / 5.0
+    raise ParameterError("name", name, "one of 'soft', 'hard', 'very_hard'")
 
 
 def _clip(x, lo, hi):
@@ -823,7 +897,7 @@ def mode_count_penalty(bogie, track, Omega=PAPER_SPIN):
     return pen
 
 
-def q_penalty(name, total, sleeper, unbalance):
+def q_penalty(name, total, sleeper, unbalance, sleeper_margin=1.0):
     """Penalty of the Sec. 4.3 Q statements for one track (0 when they hold).
 
     Parameters
@@ -836,6 +910,10 @@ def q_penalty(name, total, sleeper, unbalance):
         The sleeper-passing line's part.
     unbalance : sequence of float
         The unbalance line's part.
+    sleeper_margin : float
+        The sleeper-passing line must exceed ``sleeper_margin`` x the unbalance
+        line (1: just exceed it; more leaves room for the difference between the
+        linear estimate and the simulation).
 
     Returns
     -------
@@ -848,7 +926,7 @@ def q_penalty(name, total, sleeper, unbalance):
     else:
         pen += max(0.0, total[1] - total[0]) / 0.01
     # the sleeper-passing line is the fundamental of Q
-    pen += sum(max(0.0, u - s) for s, u in zip(sleeper, unbalance)) / 0.02
+    pen += sum(max(0.0, sleeper_margin * u - s) for s, u in zip(sleeper, unbalance)) / 0.02
     return pen
 
 
@@ -865,14 +943,17 @@ def _unpack_q(z):
 
 
 def identify(bogie, tracks, starts, names=("hard", "very_hard", "soft"), sweeps=1, maxiter=15,
-             popsize=7, seed=21, freqs=None, q_weight=1.0, log=None, exact_pp=False):
+             popsize=7, seed=21, freqs=None, q_weight=1.0, log=None, exact_pp=False,
+             peak_weight=0.0, height_weight=0.0, sleeper_margin=1.0):
     """Joint search of the vertical cushions against Fig. 8 and the Q amplitudes of Sec. 4.3.
 
     Block-coordinate differential evolution (one track at a time, the other two
     Fig. 8 curves held), log parameters inside :data:`RANGES` and
     :data:`CONTRAST_RANGE`, deterministic for a given ``seed``.  Cost of a track:
     :func:`fig8_penalty` of the three curves + ``q_weight`` x :func:`q_penalty` of
-    the linear Q estimate at the track's Sec. 4.3 speed.
+    the linear Q estimate at the track's Sec. 4.3 speed + ``peak_weight`` x
+    :func:`main_peaks_penalty` of the searched track + ``height_weight`` x the
+    ``heights`` term of :func:`fig8_penalty` (on top of its share in the sum).
 
     Parameters
     ----------
@@ -892,6 +973,14 @@ def identify(bogie, tracks, starts, names=("hard", "very_hard", "soft"), sweeps=
     exact_pp : bool
         Solve ``k3`` for the cushion's exact third natural frequency
         (:func:`exact_pinned_pinned`) instead of ``m3 (2 pi f_pp)^2``.
+    peak_weight : float
+        Weight of :func:`main_peaks_penalty` (the paper's explicit peak
+        frequencies, read as the track's largest peaks); 0 leaves it out.
+    height_weight : float
+        Extra weight of the height ordering hard > very hard > soft; 0 leaves
+        it at its share in :func:`fig8_penalty`.
+    sleeper_margin : float
+        Passed to :func:`q_penalty`.
 
     Returns
     -------
@@ -923,7 +1012,12 @@ def identify(bogie, tracks, starts, names=("hard", "very_hard", "soft"), sweeps=
         c = dict(curves)
         c[n] = np.abs(DirectFRF(bogie, tr, FIG8_V0).receptance(freqs)[FIG8_OUTPUT])
         tot, s, u = q_estimate(bogie, tr, SIM_CASES[n]["v0"])
-        pen = fig8_penalty(freqs, c) + q_weight * q_penalty(n, tot, s, u)
+        terms = fig8_penalty(freqs, c, breakdown=True)
+        pen = float(sum(terms.values())) + q_weight * q_penalty(n, tot, s, u, sleeper_margin)
+        if peak_weight:
+            pen += peak_weight * main_peaks_penalty(n, freqs, c[n])
+        if height_weight:
+            pen += height_weight * terms["heights"]
         if n == "hard":
             pen += mode_count_penalty(bogie, tr)
         return pen, c[n]
