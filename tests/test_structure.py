@@ -123,3 +123,17 @@ def test_no_backend_change_in_library():
     for p in SRC.rglob("*.py"):
         text = p.read_text()
         assert "matplotlib.use(" not in text and "plt.switch_backend" not in text, p.name
+
+
+def test_every_expected_failure_names_the_failure_it_expects():
+    """An ``xfail`` must say which exception it expects (``raises=``): otherwise a test that
+    breaks for an unrelated reason (a renamed option, a missing file) passes as expected."""
+    bare = []
+    for path in (ROOT / "tests").rglob("*.py"):
+        tree = ast.parse(path.read_text())
+        for node in ast.walk(tree):
+            if (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
+                    and node.func.attr == "xfail"
+                    and not any(k.arg == "raises" for k in node.keywords)):
+                bare.append(f"{path.relative_to(ROOT)}:{node.lineno}")
+    assert not bare, bare

@@ -74,7 +74,7 @@ def test_modes_10_11_flexural_frame_at_rest(hard):
         assert m.symmetry == sym, (k, m.symmetry)
 
 
-@pytest.mark.xfail(strict=True, reason="known limit, docs/bogie.md 'Limits of the identification': "
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason="known limit, docs/bogie.md 'Limits of the identification': "
                    "paper mode 12 (71.777 Hz) is matched by the rigid roll of the wheelsets on the "
                    "track (elastic share 0.3 %); no plausible parameter set puts the roll above a "
                    "third flexural mode")
