@@ -444,8 +444,11 @@ def check_run(t_end, t_start=0.0, method="RK45", rtol=1e-6, atol=None, n_out=Non
     Returns
     -------
     dict
-        The checked values.
+        The checked values, and ``n_times``: the number of output times of the
+        run (``n_out``, or one every :data:`bogietrack.defaults.OUTPUT_INTERVAL`).
     """
+    from .defaults import OUTPUT_INTERVAL
+
     t_start = check_number("t_start", t_start, low=0.0, high=100.0, scalar=True)
     t_end = check_number("t_end", t_end, low=t_start, low_open=True, high=100.0, scalar=True)
     method = check_choice("method", method, SOLVER_METHODS)
@@ -456,8 +459,9 @@ def check_run(t_end, t_start=0.0, method="RK45", rtol=1e-6, atol=None, n_out=Non
         n_out = count_check("n_out", n_out, 2, 10_000_000)
     if max_step is not None:
         max_step = check_number("max_step", max_step, low=0.0, low_open=True, scalar=True)
+    n_times = n_out if n_out is not None else max(2, int(round((t_end - t_start) / OUTPUT_INTERVAL)) + 1)
     return {"t_end": t_end, "t_start": t_start, "method": method, "rtol": rtol, "atol": atol,
-            "n_out": n_out, "max_step": max_step}
+            "n_out": n_out, "max_step": max_step, "n_times": n_times}
 
 
 def check_curve(curve_radius, cant, v0, rail_spacing, cg_height):

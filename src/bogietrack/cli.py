@@ -266,8 +266,9 @@ def _check_args(args):
         lo = 0.0 if args.t_from is None else args.t_from
         _num("--t-to", args.t_to, lo, args.t_end, low_open=True)
         if args.t_from is not None or args.t_to is not None:
-            n = max(2, round(args.t_end / 1e-4) + 1)   # the output times of Simulation.run
-            dt = args.t_end / (n - 1)
+            from ._validation import check_run
+
+            dt = args.t_end / (check_run(args.t_end)["n_times"] - 1)   # the output times of the run
             hi = args.t_end if args.t_to is None else args.t_to
             if hi - lo < 2 * dt:
                 _refuse("--t-to" if args.t_to is not None else "--t-from", hi if args.t_to is not None else lo,

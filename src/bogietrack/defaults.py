@@ -8,7 +8,7 @@ from __future__ import annotations
 
 __all__ = ["V0", "BENDING_F_MAX", "TORSION_F_MAX", "BASIS_F_MAX", "FRF_F_MIN", "FRF_F_MAX",
            "FRF_DF", "FRF_WHEEL", "WHEELS", "WHEEL_RINGS", "CAMPBELL_SPIN_MAX", "CAMPBELL_POINTS",
-           "T_END", "RECEPTANCE_F_MIN", "RECEPTANCE_F_MAX", "RECEPTANCE_POINTS", "PAPER_SPIN"]
+           "T_END", "OUTPUT_INTERVAL", "RECEPTANCE_F_MIN", "RECEPTANCE_F_MAX", "RECEPTANCE_POINTS", "PAPER_SPIN"]
 
 #: Train speed v0 (m/s): the design speed of 200 km/h, rounded as in the paper's
 #: examples to 55.6 m/s; the wheelset spin is Omega = v0 / r0 (120.87 rad/s for r0 = 0.46 m).
@@ -23,7 +23,6 @@ TORSION_F_MAX = 1300.0
 #: needs (docs/model.md, "Modal basis").
 BASIS_F_MAX = 2000.0
 
-# FRF frequency grid (Hz): FRF_F_MIN, FRF_F_MIN + FRF_DF, ..., FRF_F_MAX (Fig. 8).
 #: Lowest frequency of the FRF grid (Hz); the grid is FRF_F_MIN, FRF_F_MIN + FRF_DF,
 #: ..., FRF_F_MAX (Fig. 8).
 FRF_F_MIN = 1.0
@@ -42,7 +41,6 @@ WHEEL_RINGS = {"ws1/left": "ws1/wheel0", "ws1/right": "ws1/wheel1",
 #: Excited wheel of the FRF (Sec. 4.2): the right wheel of the leading wheelset.
 FRF_WHEEL = "ws1/right"
 
-# Campbell diagram: spin from 0 to CAMPBELL_SPIN_MAX (rad/s) in CAMPBELL_POINTS points.
 #: Highest spin of the Campbell diagram (rad/s).
 CAMPBELL_SPIN_MAX = 250.0
 #: Number of spins of the Campbell diagram, from 0 to :data:`CAMPBELL_SPIN_MAX`.
@@ -51,7 +49,9 @@ CAMPBELL_POINTS = 11
 #: End time of a simulation (s) when none is given.
 T_END = 0.5
 
-# Track receptance grid (Hz), Figs. 2, 3, 5.
+#: Spacing of a simulation's output times (s) when no number of them is given.
+OUTPUT_INTERVAL = 1e-4
+
 #: Lowest frequency of the track receptance grid (Hz), Figs. 2, 3, 5.
 RECEPTANCE_F_MIN = 2.0
 #: Highest frequency of the track receptance grid (Hz).

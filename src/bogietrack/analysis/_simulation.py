@@ -951,7 +951,8 @@ class Simulation:
             Initial modal state; default :meth:`static_state` (rest on straight
             track, steady curving on a curve).
         n_out : int, optional
-            Number of output times (default one per 0.1 ms).
+            Number of output times (default one every
+            :data:`bogietrack.defaults.OUTPUT_INTERVAL`, 0.1 ms).
         method : str
             A :func:`scipy.integrate.solve_ivp` method (explicit ``"RK45"``, ``"DOP853"`` or implicit
             ``"Radau"``, ``"BDF"``, ``"LSODA"``).
@@ -983,16 +984,14 @@ class Simulation:
         from ..results import SimulationResult
 
         ck = check_run(t_end, t_start, method, rtol, atol, n_out, max_step)
-        t_end, t_start, method, rtol, atol, n_out = (ck[k] for k in ("t_end", "t_start", "method", "rtol",
-                                                                    "atol", "n_out"))
+        t_end, t_start, method, rtol, atol = (ck[k] for k in ("t_end", "t_start", "method", "rtol", "atol"))
         rep = Reporter(progress, "simulate", total=t_end - t_start, unit="s")
         rep("setting up", 0.0, detail=f"{self.N} modal coordinates")
         N = self.N
         y0 = self.static_state() if y0 is None else np.asarray(y0, dtype=float)
         if y0.shape != (2 * N,) or not np.all(np.isfinite(y0)):
             raise ParameterError("y0", y0.shape, f"finite array of length {2 * N}")
-        n = int(n_out) if n_out is not None else max(2, int(round((t_end - t_start) / 1e-4)) + 1)
-        t_eval = np.linspace(t_start, t_end, n)
+        t_eval = np.linspace(t_start, t_end, ck["n_times"])
         if atol is None:
             # modal displacements of interest ~1e-6 m kg^1/2 and more; velocities ~ omega x that
             atol = np.concatenate([np.full(N, 1e-9), 1e-9 * np.maximum(self.modal.omega_m, 20.0)]) \
