@@ -556,22 +556,9 @@ def fig8_penalty(freqs, curves, breakdown=False):
     """
     T = FIG8_TARGETS
     terms = {}
-    sel = (freqs >= 20.0) & (freqs <= 300.0)
-    info = {}
-    for n, y in curves.items():
-        pf, py = refined_peaks(freqs[sel], y[sel])
-        fm = float(pf[np.argmax(py)]) if len(pf) else float(freqs[sel][np.argmax(y[sel])])
-        info[n] = (pf, py, fm, float(y[sel].max()))
-
-    def near(n, lo, hi):
-        pf = info[n][0]
-        return min((band_distance(f, lo, hi) for f in pf), default=50.0) / 5.0
-
-    for j, (lo, hi) in enumerate(T["soft_peaks"]):
-        terms[f"soft_peak_{j}"] = near("soft", lo, hi)
-    terms["hard_main"] = band_distance(info["hard"][2], *T["hard_main"]) / 5.0
-    terms["hard_local"] = near("hard", *T["hard_local"])
-    terms["very_hard_main"] = band_distance(info["very_hard"][2], *T["very_hard_main"]) / 5.0
+    info = {n: _curve_peaks(freqs, y) for n, y in curves.items()}
+    for n in ("soft", "hard", "very_hard"):
+        terms.update(_peak_terms(n, info[n][0], info[n][2]))
     hh, hv, hs = info["hard"][3], info["very_hard"][3], info["soft"][3]
     margin = math.log(1.1)
     terms["heights"] = 3 * max(0.0, margin - math.log(hh / hv)) + 3 * max(0.0, margin - math.log(hv / hs))
@@ -591,6 +578,33 @@ def fig8_penalty(freqs, curves, breakdown=False):
     a = freqs > T["no_peak_above"]
     terms["no_peak_above"] = sum(3 * max(0.0, float(y[a].max() / y.max()) - 0.45) for y in curves.values())
     return terms if breakdown else float(sum(terms.values()))
+
+
+def _curve_peaks(freqs, y):
+    """Peaks of one Fig. 8 curve in 20-300 Hz: positions, heights, the largest one's
+    position and the curve's maximum there."""
+    sel = (freqs >= 20.0) & (freqs <= 300.0)
+    pf, py = refined_peaks(freqs[sel], y[sel])
+    fm = float(pf[np.argmax(py)]) if len(pf) else float(freqs[sel][np.argmax(y[sel])])
+    return pf, py, fm, float(y[sel].max())
+
+
+def _peak_terms(name, pf, fm):
+    """The terms of :func:`fig8_penalty` that place one track's peaks (``pf``; the largest
+    at ``fm``), in 5 Hz units: soft a peak in each band, hard its largest and a local one,
+    very hard its largest."""
+    T = FIG8_TARGETS
+
+    def near(lo, hi):
+        return min((band_distance(f, lo, hi) for f in pf), default=50.0) / 5.0
+
+    if name == "soft":
+        return {f"soft_peak_{j}": near(lo, hi) for j, (lo, hi) in enumerate(T["soft_peaks"])}
+    if name == "hard":
+        return {"hard_main": band_distance(fm, *T["hard_main"]) / 5.0, "hard_local": near(*T["hard_local"])}
+    if name == "very_hard":
+        return {"very_hard_main": band_distance(fm, *T["very_hard_main"]) / 5.0}
+    raise ParameterError("name", name, "one of 'soft', 'hard', 'very_hard'")
 
 
 def soft_main_peaks(freqs, y):
@@ -642,21 +656,13 @@ def main_peaks_penalty(name, freqs, y):
     -------
     float
     """
-    T = FIG8_TARGETS
     if name == "soft":
         pk = soft_main_peaks(freqs, y)
         if len(pk) < 2:
             return 10.0
-        return sum(band_distance(f, *band) for f, band in zip(pk, T["soft_peaks"])) / 5.0
-    sel = (freqs >= 20.0) & (freqs <= 300.0)
-    pf, py = refined_peaks(freqs[sel], y[sel])
-    fm = float(pf[np.argmax(py)]) if len(pf) else float(freqs[sel][np.argmax(y[sel])])
-    if name == "hard":
-        local = min((band_distance(f, *T["hard_local"]) for f in pf), default=50.0)
-        return (band_distance(fm, *T["hard_main"]) + local) / 5.0
-    if name == "very_hard":
-        return band_distance(fm, *T["very_hard_main"]) / 5.0
-    raise ParameterError("name", name, "one of 'soft', 'hard', 'very_hard'")
+        return sum(band_distance(f, *band) for f, band in zip(pk, FIG8_TARGETS["soft_peaks"])) / 5.0
+    pf, _, fm, _ = _curve_peaks(freqs, y)
+    return float(sum(_peak_terms(name, pf, fm).values()))
 
 
 def _clip(x, lo, hi):
