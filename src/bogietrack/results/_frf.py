@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .._validation import ParameterError
+from .._validation import ParameterError, check_bool
 from ._io import Result, legend_beside
 
 __all__ = ["FRFResult"]
@@ -92,8 +92,7 @@ class FRFResult(Result):
             y, unit = np.abs(self.receptance[output]), f"|alpha_{output}| (m/N)"
         else:
             raise ParameterError("output", output, "wheel, rail, relative or contact_force")
-        if not isinstance(log_f, (bool, np.bool_)):
-            raise ParameterError("log_f", log_f, "True (logarithmic frequency axis) or False (linear)")
+        log_f = check_bool("log_f", log_f)
         ax.semilogy(self.freqs, y, label=label or self.track)
         if log_f and np.all(self.freqs > 0):
             ax.set_xscale("log")
