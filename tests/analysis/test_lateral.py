@@ -595,3 +595,59 @@ def test_paper_curve_static_torque_within_25_percent(v0, R, cant, torque):
 def test_paper_curve_outer_wheel_slip_peaks(v0, R, cant, peak):
     res, m = _paper_run(v0, R, cant)
     assert np.max(res.slip[[1, 3]][:, m]) == pytest.approx(peak, rel=0.3)
+
+
+def test_curving_state_across_the_fillet_entry():
+    """The static curving state is found where the fillet entry is not monotone.
+
+    A sharp fillet (a_p = 12 mm, b_p = 2 mm, Delta y_0 = 10.8 mm, all inside the
+    documented ranges): at the entry the spin force grows with the contact angle
+    faster than the flange force of (2.3), whose stiffness starts from zero, so the
+    net lateral stiffness is negative over some tens of micrometres and a Newton
+    line search stalls there (it did: "residual 2.3e-05 m").  The state must be the
+    balance of (b) and an equilibrium of the right-hand side.
+    """
+    b = dataclasses.replace(
+        BOGIE, wheel=dataclasses.replace(W, a_p=0.011959642864481866, b_p=0.002051157019271989,
+                                         y_f=W.y_0 - 0.010774239335651014),
+        primary=dataclasses.replace(BOGIE.primary, ky=8761374.240686666, dy=14517.088774591684),
+        secondary=dataclasses.replace(BOGIE.secondary, dy=26610.163785517216))
+    mm = ModalModel(b, HARD, v0=49.2, lateral=True)
+    sim = Simulation(mm, curve_radius=1800.0, cant=0.08, parametric=False, unbalance=False)
+    y0 = sim.static_state()
+    cs = sim.contact_state(0.0, y0[:sim.N], y0[sim.N:])
+    load = (b.car_body_half_mass + b.frame.mass) * (sim.v0 ** 2 / 1800.0 - 9.81 * 0.08 / HARD.rail_spacing)
+    assert abs(np.sum(cs["Fy"] + cs["F_flange"]) + load) < 1e-3 * b.car_body_half_mass * 9.81
+    assert cs["flange"][[1, 3]].all() and not cs["flange"][[0, 2]].any()
+    depth = -sim.zeta[[1, 3]] * cs["dy"][[1, 3]] - (b.wheel.y_f - b.wheel.y_0)
+    assert np.all(depth < -5e-5)                  # past the band of negative stiffness
+    res = sim.run(0.01, n_out=11)
+    assert res.success
+    assert np.max(np.abs(res.dy - res.dy[:, :1])) < 1e-7
+
+
+def test_curve_flange_search_samples_inside_documented_ranges():
+    """``scripts/curve_flange_search.py`` (docs/simulation.md, "Curves") samples what it says.
+
+    The corners of the unit cube map to the ends of the stated ranges, every sample
+    passes the presets' range checks, and one short run reports the four wheels.
+    """
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[2] / "scripts" / "curve_flange_search.py"
+    spec = importlib.util.spec_from_file_location("curve_flange_search_script", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    lo, row_lo = mod.sample_bogie(BOGIE, np.zeros(6))
+    hi, row_hi = mod.sample_bogie(BOGIE, np.ones(6))
+    assert [row_lo[k] for k in ("a_p", "b_p", "dy0", "ky")] == pytest.approx([5e-4, 5e-4, 4e-3, 1e6])
+    assert [row_hi[k] for k in ("a_p", "b_p", "dy0", "ky")] == pytest.approx([3e-2, 3e-2, 1.5e-2, 2e7])
+    assert (row_lo["primary_dy"], row_lo["secondary_dy"]) == (0.0, 0.0)
+    assert (hi.primary.dy, hi.secondary.dy) == pytest.approx((2e4, 1e5))
+    assert hi.wheel.y_0 - hi.wheel.y_f == pytest.approx(1.5e-2)
+    assert lo.wheelset == BOGIE.wheelset and lo.frame == BOGIE.frame
+    for b in (lo, hi):
+        bt.System(b, HARD, v0=49.2)             # the presets' parameter checks
+    row = mod.run_sample(BOGIE, HARD, "1800", np.full(6, 0.5), 0.02)
+    assert row["success"] and len(row["slip_max"]) == 4 and row["flange"][1] == 1.0

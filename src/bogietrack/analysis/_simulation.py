@@ -1052,21 +1052,29 @@ class Simulation:
         return res
 
 
-def _newton(resid, x, tol=1e-15, iterations=60):
-    """Damped Newton iteration for ``resid(x) = 0`` (x in metres), finite-difference Jacobian."""
-    F = resid(x)
+def _jacobian(resid, x, F):
+    """Forward-difference Jacobian of ``resid`` at ``x`` (``F = resid(x)``; x in metres)."""
     n = x.size
+    J = np.empty((n, n))
+    for j in range(n):
+        h = 1e-9 + 1e-7 * abs(x[j])
+        e = np.zeros(n)
+        e[j] = h
+        J[:, j] = (resid(x + e) - F) / h
+    return J
+
+
+def _damped_newton(resid, x, tol, iterations):
+    """Newton iteration with a backtracking line search on ``max|resid|``.
+
+    Returns ``(x, F)`` at convergence or where the line search stalls.
+    """
+    F = resid(x)
     for _ in range(iterations):
         nf = np.max(np.abs(F))
         if nf <= tol:
-            return x
-        J = np.empty((n, n))
-        for j in range(n):
-            h = 1e-9 + 1e-7 * abs(x[j])
-            e = np.zeros(n)
-            e[j] = h
-            J[:, j] = (resid(x + e) - F) / h
-        dx = np.linalg.solve(J, F)
+            break
+        dx = np.linalg.solve(_jacobian(resid, x, F), F)
         lam = 1.0
         for _ in range(30):
             xn = x - lam * dx
@@ -1077,7 +1085,46 @@ def _newton(resid, x, tol=1e-15, iterations=60):
         else:
             break
         x, F = xn, Fn
-    if np.max(np.abs(F)) > 1e-11:
+    return x, F
+
+
+def _pseudo_transient(resid, x, tau, tol=1e-9, iterations=2000):
+    """Pseudo-transient continuation ``x <- x - (J + I/tau)^-1 resid(x)`` with a fixed ``tau``.
+
+    It follows the relaxation ``dx/ds = -resid(x)`` with implicit steps, so it
+    passes bands where ``resid`` is not monotone (where Newton's line search
+    stalls) as long as ``1/tau`` exceeds their negative slope.  Returns ``(x, F)``.
+    """
+    F = resid(x)
+    eye = np.eye(x.size) / tau
+    for _ in range(iterations):
+        if not np.max(np.abs(F)) > tol:
+            break
+        x = x - np.linalg.solve(_jacobian(resid, x, F) + eye, F)
+        F = resid(x)
+    return x, F
+
+
+def _newton(resid, x, tol=1e-15, iterations=60):
+    """Solve ``resid(x) = 0`` (x in metres): damped Newton, with a continuation where it stalls.
+
+    The static curving problem is not monotone at the entry of the flange fillet:
+    there the spin force grows with the contact angle faster than the flange
+    force of (2.3), whose stiffness starts from zero, and over a band of some
+    tens of micrometres the net lateral stiffness is negative.  Newton's line
+    search stalls at the edge of such a band (and can wander where a first step
+    overshoots); then pseudo-transient continuation (:func:`_pseudo_transient`,
+    ``tau`` = 0.1, then 0.01) from the same start crosses it, and Newton finishes.
+    """
+    x0 = np.array(x, dtype=float)
+    x, F = _damped_newton(resid, x0, tol, iterations)
+    for tau in (0.1, 0.01):
+        if np.max(np.abs(F)) <= 1e-11:
+            break
+        xp, Fp = _pseudo_transient(resid, x0, tau)
+        if np.all(np.isfinite(Fp)) and np.max(np.abs(Fp)) <= 1e-9:
+            x, F = _damped_newton(resid, xp, tol, iterations)
+    if not np.max(np.abs(F)) <= 1e-11:
         raise ParameterError("static state", f"residual {np.max(np.abs(F)):.3g} m",
                              "a converged steady state (check the curve, the cant and the speed)")
     return x
