@@ -8,7 +8,7 @@ from __future__ import annotations
 import math
 
 __all__ = ["ParameterError", "check_number", "check_int", "check_bool", "check_choice", "check_freqs",
-           "check_quantity", "check_parameters", "check_options", "check_output_path", "check_output_dir",
+           "check_quantity", "check_parameters", "check_consistency", "check_options", "check_output_path", "check_output_dir",
            "checked_function", "checked_loads", "count_check", "check_run", "check_curve", "check_progress",
            "SOLVER_METHODS"]
 
@@ -266,6 +266,58 @@ def check_parameters(obj, path):
                     check_parameters(it, f"{p}[{i}]")
         elif dataclasses.is_dataclass(v) and not isinstance(v, type):
             check_parameters(v, p)
+    check_consistency(obj, path)
+    return obj
+
+
+def check_consistency(obj, path):
+    """Check the relations between the numbers of a bogie or a track.
+
+    A bogie's axle segments add up to its axle length, its rings lie on the axle,
+    exactly two of them are wheels, the wheel profile is ordered
+    ``y_f < y_0 < y_e`` (fillet start, nominal contact, outer edge of the tread,
+    Fig. 4: the nominal contact lies on the conical tread); Poisson's ratios are
+    below 0.5.  Anything else passes unchanged.
+
+    Parameters
+    ----------
+    obj : object
+        A :class:`bogietrack.params.Bogie`, :class:`bogietrack.params.Track` or any
+        other object (not checked).
+    path : str
+        Key path of ``obj`` for the messages (``"bogie"``, ``"track"``).
+
+    Returns
+    -------
+    object
+        ``obj`` itself.
+    """
+    from .params import Bogie, Track
+
+    if isinstance(obj, Bogie):
+        ws = obj.wheelset
+        total = sum(s.length for s in ws.segments)
+        if not math.isclose(total, ws.axle_length, rel_tol=1e-9, abs_tol=1e-12):
+            raise ParameterError(f"{path}.wheelset.segments", f"sum of lengths {total:.6g} m",
+                                 f"must add up to {path}.wheelset.axle_length = {ws.axle_length:.6g} m")
+        for i, r in enumerate(ws.rings):
+            if not 0.0 < r.position < ws.axle_length:
+                raise ParameterError(f"{path}.wheelset.rings[{i}].position", r.position,
+                                     f"ring outside the axle, allowed (0, {ws.axle_length:g}) m")
+        if ws.material.nu >= 0.5:
+            raise ParameterError(f"{path}.wheelset.material.nu", ws.material.nu, "allowed [0, 0.5)")
+        if sum(r.kind == "wheel" for r in ws.rings) != 2:
+            raise ParameterError(f"{path}.wheelset.rings", [r.kind for r in ws.rings],
+                                 "a wheelset needs exactly two rings of kind 'wheel'")
+        w = obj.wheel
+        if not w.y_f < w.y_0:
+            raise ParameterError(f"{path}.wheel.y_0", w.y_0, f"> {path}.wheel.y_f = {w.y_f} m (the nominal "
+                                 "contact lies on the conical tread, outside the flange fillet)")
+        if not w.y_0 < w.y_e:
+            raise ParameterError(f"{path}.wheel.y_0", w.y_0, f"< {path}.wheel.y_e = {w.y_e} m (the nominal "
+                                 "contact lies on the tread, inside its outer edge)")
+    if isinstance(obj, Track) and obj.rail.nu >= 0.5:
+        raise ParameterError(f"{path}.rail.nu", obj.rail.nu, "allowed [0, 0.5)")
     return obj
 
 

@@ -2,6 +2,7 @@
 option, its value and the allowed range), or a correct result -- never a traceback,
 a hang, a NaN or a file left behind."""
 
+import dataclasses
 import json
 import os
 import re
@@ -375,3 +376,20 @@ def test_warnings_are_one_line_and_the_display_is_restored(capsys, monkeypatch):
         code, out, err = cli(capsys, "presets")
     assert code == 0 and err == "bogietrack: warning: RuntimeWarning: overflow in something\n"
     assert warnings.showwarning is shown
+
+
+@pytest.mark.parametrize("change,words", [
+    (lambda b: dataclasses.replace(b, wheelset=dataclasses.replace(b.wheelset, axle_length=2.3)),
+     "bogie.wheelset.segments"),
+    (lambda b: dataclasses.replace(b, wheel=dataclasses.replace(b.wheel, y_0=0.05)), "bogie.wheel.y_0"),
+    (lambda b: dataclasses.replace(b, wheel=dataclasses.replace(b.wheel, y_e=0.065)), "bogie.wheel.y_0"),
+])
+def test_inconsistent_bogie_built_in_python_refused(bogie, hard, change, words):
+    """Relations between numbers are checked where a System is made, as for a file.
+
+    A bogie whose axle segments no longer add up to its axle length (it ran its
+    modes before), or whose nominal contact lies in the fillet or beyond the tread
+    (refused only by the simulation before), is a ParameterError at once.
+    """
+    with pytest.raises(bt.ParameterError, match=words.replace(".", r"\.")):
+        bt.System(change(bogie), hard)

@@ -60,8 +60,8 @@ from .._faults import contact_fault
 from .._progress import Reporter
 from ..defaults import WHEELS as WHEEL_NAMES
 from .._threads import limited
-from .._validation import (ParameterError, check_bool, check_curve, check_number, check_run, checked_function,
-                           checked_loads)
+from .._validation import (ParameterError, check_bool, check_consistency, check_curve, check_number,
+                           check_run, checked_function, checked_loads)
 from ._modal_equations import RAIL_UNDER, WHEELS, ModalModel
 from ..track import DOF_NAMES
 
@@ -231,9 +231,7 @@ class Simulation:
         self.zeta = np.array([-1.0, 1.0, -1.0, 1.0])
         self.cone = float(wp.cone_angle)
         self.a_p, self.b_p = float(wp.a_p), float(wp.b_p)
-        if not wp.y_0 > wp.y_f:
-            raise ParameterError("wheel.y_0", wp.y_0, f"> wheel.y_f = {wp.y_f} m (the nominal contact "
-                                 "lies on the conical tread, outside the flange fillet)")
+        check_consistency(mm.bogie, "bogie")              # y_f < y_0: the contact on the cone
         self.dy0_p = -(wp.y_0 - wp.y_f)                 # Delta y_0p < 0, profile coordinate
         c = self.contact
         Q0 = self.Q0

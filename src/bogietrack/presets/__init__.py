@@ -7,7 +7,8 @@ unknown key, missing key, wrong type, non-finite number, non-positive mass or
 stiffness, negative damping, a number outside its physically plausible range
 (``plausible`` in the field metadata of :mod:`bogietrack.params`, with its
 source; a wheel radius given in mm is refused), a ring outside the axle, segment
-lengths that do not add up to the axle length -- each raises :class:`bogietrack.ParameterError`
+lengths that do not add up to the axle length, a wheel profile not ordered
+``y_f < y_0 < y_e`` -- each raises :class:`bogietrack.ParameterError`
 naming the key path, the value and what is allowed.
 
 Examples
@@ -29,6 +30,7 @@ from importlib import resources
 from pathlib import Path
 
 from .._validation import ParameterError as _ParameterError
+from .._validation import check_consistency as _check_consistency
 from .._validation import check_quantity as _check_quantity
 from ..params import Bogie as _Bogie, Track as _Track
 
@@ -136,7 +138,7 @@ def load(kind: str, name_or_path):
         raise _ParameterError("kind", file_kind, f"this file describes a {file_kind}, expected a {kind}")
     body = {k: v for k, v in data.items() if k not in _TOP_EXTRA}
     obj = _build(_KINDS[kind], body, kind)
-    _check_consistency(obj)
+    _check_consistency(obj, kind)
     return obj
 
 
@@ -254,27 +256,6 @@ def _build(cls, data, path):
                 raise _ParameterError(p, raw, f"must be one of {', '.join(meta['choices'])}")
             kwargs[name] = raw
     return cls(**kwargs)
-
-
-def _check_consistency(obj):
-    if isinstance(obj, _Bogie):
-        ws = obj.wheelset
-        total = sum(s.length for s in ws.segments)
-        if not math.isclose(total, ws.axle_length, rel_tol=1e-9, abs_tol=1e-12):
-            raise _ParameterError("bogie.wheelset.segments", f"sum of lengths {total:.6g} m",
-                                 f"must add up to bogie.wheelset.axle_length = {ws.axle_length:.6g} m")
-        for i, r in enumerate(ws.rings):
-            if not 0.0 < r.position < ws.axle_length:
-                raise _ParameterError(f"bogie.wheelset.rings[{i}].position", r.position,
-                                     f"ring outside the axle, allowed (0, {ws.axle_length:g}) m")
-        if ws.material.nu >= 0.5:
-            raise _ParameterError("bogie.wheelset.material.nu", ws.material.nu, "allowed [0, 0.5)")
-        if sum(r.kind == "wheel" for r in ws.rings) != 2:
-            raise _ParameterError("bogie.wheelset.rings", [r.kind for r in ws.rings],
-                                 "a wheelset needs exactly two rings of kind 'wheel'")
-    if isinstance(obj, _Track):
-        if obj.rail.nu >= 0.5:
-            raise _ParameterError("track.rail.nu", obj.rail.nu, "allowed [0, 0.5)")
 
 
 # ----------------------------------------------------------------------------- write
