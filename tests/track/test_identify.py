@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from bogietrack.track import reference
-from bogietrack import presets
+from bogietrack import ParameterError, presets
 from bogietrack.analysis import track_result
 
 TRACKS = {"soft": 0.82e8, "hard": 2.03e8, "very_hard": 3.0e8}
@@ -98,6 +98,28 @@ def test_modal_energy_estimator_recovers_sdof():
     assert e["kinetic"] == pytest.approx(0.5 * wr**2 * M, rel=1e-6)
     assert e["dissipation"] == pytest.approx(0.5 * wr**2 * c * M, rel=1e-6)
     assert e["zeta"] == pytest.approx(0.15, rel=1e-6)
+
+
+def test_modal_energy_estimator_refuses_a_band_without_resonance():
+    """A receptance with no resonance in the band (a mass line, or an anti-resonance) is no estimate.
+
+    The fit's omega_r^2 or modal constant comes out negative there; the
+    estimator must say so (ParameterError, which the track result skips) instead of
+    returning a NaN frequency and a negative kinetic energy with a RuntimeWarning.
+    """
+    import warnings
+
+    from bogietrack.track import peak_modal_energies
+
+    f = np.linspace(2, 1300, 2600)
+    w = 2 * np.pi * f
+    wa, M = 2 * np.pi * 300.0, 40.0
+    for alpha in (-1.0 / (M * w**2) + 0j,                                       # a free mass
+                  (wa**2 - w**2 + 1j * w * 50.0) / (M * wa**2 * (2 * np.pi * 2000.0) ** 2)):  # an anti-resonance
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            with pytest.raises(ParameterError, match="alpha"):
+                peak_modal_energies(f, alpha, 300.0)
 
 
 def test_modal_energies_reported(result):

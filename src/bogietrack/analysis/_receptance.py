@@ -59,7 +59,7 @@ def _modal_energies(freqs, cush, ref, rres, rprom):
                 try:
                     c = peak_modal_energies(freqs, cush[di][p], f)
                     r = peak_modal_energies(freqs, ref[di][p], f)
-                except ParameterError:  # too few samples in the band
+                except ParameterError:  # too few samples in the band, or no resonance there
                     continue
                 rows.append({"mode": m + 1, "f_hz": f,
                              "kinetic_cushion": c["kinetic"], "kinetic_reference": r["kinetic"],

@@ -565,6 +565,12 @@ def peak_modal_energies(freqs, alpha, f_peak, band=1.15):
     dict
         ``{"f_hz", "kinetic", "potential", "dissipation", "zeta", "rms"}``
         (``rms``: relative fit residual).
+
+    Raises
+    ------
+    ParameterError
+        Fewer than 8 samples in the band, or no resonance there (the fitted
+        ``omega_r^2``, modal constant or damping not positive).
     """
     from .._validation import ParameterError
 
@@ -588,6 +594,10 @@ def peak_modal_energies(freqs, alpha, f_peak, band=1.15):
     n0, n1, n2 = x[2] * scale**2, x[3] * scale, x[4]
     fit = (n0 + n1 * s + n2 * s**2) / (d0 + d1 * s + s**2)
     R = n0 - n2 * d0
+    if not (d0 > 0.0 and R > 0.0 and d1 >= 0.0):
+        # no damped resonance with a positive modal mass in the band: not an estimate
+        raise ParameterError("alpha", f"fit omega_r^2 = {d0:.3g}, modal constant {R:.3g}, damping {d1:.3g}",
+                             f"a resonance near {f_peak:g} Hz (positive omega_r^2, modal constant and damping)")
     M = 1.0 / R
     return {"f_hz": float(np.sqrt(d0) / (2 * np.pi)), "kinetic": float(0.5 * d0 * M),
             "potential": float(0.5 * d0 * M), "dissipation": float(0.5 * d0 * d1 * M),
