@@ -2,6 +2,8 @@
 
 Run:  python scripts/identify_paper.py            (search, then write the presets and the report)
       python scripts/identify_paper.py --no-write (search only, print the parameters)
+      python scripts/identify_paper.py --evidence-hard      (hard-track peaks with Sec. 4.1)
+      python scripts/identify_paper.py --evidence-low-band  (0-20 Hz ordering, a few seconds)
 
 The search is deterministic (fixed seeds) and takes about 30 minutes of one core
 (1790 s measured with a second job on the machine, the report included): stage 1 is a block-coordinate differential evolution of the mean vertical cushions
@@ -231,6 +233,45 @@ def hard_peaks_reachability(bogie, base, maxiter=10, popsize=6, seed=5, log=None
             "evaluations": int(res.nfev)}
 
 
+def low_band_ordering(bogie, n=64, seed=1, freqs=None):
+    """Evidence search: in 0-20 Hz, can a stiffer track's Fig. 8 curve lie above the soft one's?
+
+    Samples ``n`` tracks of each kind (scrambled Sobol points in :data:`RANGES`, the exact
+    pinned-pinned ``k3`` where it exists, the static stiffness by construction) and compares
+    the Fig. 8 output of every (soft, hard) and (soft, very hard) pair at each frequency.
+
+    Returns
+    -------
+    dict
+        ``freqs_hz``; ``hard_above_soft``, ``very_hard_above_soft``: the fraction of the
+        pairs in which the stiffer track's curve is not below the soft one's, per frequency;
+        ``tracks``: the number of valid samples of each kind.
+    """
+    from scipy.stats import qmc
+
+    f = np.arange(2.0, 20.01, 0.5) if freqs is None else np.asarray(freqs, dtype=float)
+    curves = {}
+    for name in NAMES:
+        base = presets.track(name + "_reference")
+        bd = np.array(ip.parameter_bounds(name))
+        ys = []
+        for x in qmc.Sobol(len(ip.PARAMS), seed=seed).random(n):
+            p = ip.unpack_parameters(bd[:, 0] + x * (bd[:, 1] - bd[:, 0]), name)
+            q = ip.exact_pinned_pinned(base.nominal_static_stiffness, p)
+            tr = ip.track_from_vector(base, p if q is None else q)
+            if tr is not None:
+                ys.append(np.abs(ip.DirectFRF(bogie, tr, ip.FIG8_V0).receptance(f)[ip.FIG8_OUTPUT]))
+        curves[name] = np.array(ys).reshape(len(ys), f.size)
+    s = curves["soft"]
+
+    def above(y):
+        return [float(np.mean(y[:, k][None, :] >= s[:, k][:, None])) for k in range(f.size)]
+
+    return {"freqs_hz": f.tolist(), "hard_above_soft": above(curves["hard"]),
+            "very_hard_above_soft": above(curves["very_hard"]),
+            "tracks": {k: int(v.shape[0]) for k, v in curves.items()}}
+
+
 def _yn(ok):
     return "yes" if ok else "**no**"
 
@@ -302,7 +343,16 @@ def main(argv=None):
     ap.add_argument("--tables", action="store_true", help="print the markdown tables of the report")
     ap.add_argument("--evidence-hard", action="store_true",
                     help="run the hard-track reachability search (peaks of Fig. 8 with Sec. 4.1)")
+    ap.add_argument("--evidence-low-band", action="store_true",
+                    help="compare soft with hard and very hard tracks sampled in the ranges, 2-20 Hz")
     a = ap.parse_args(argv)
+    if a.evidence_low_band:
+        r = low_band_ordering(presets.bogie("25ANa"))
+        print(f"valid samples: {r['tracks']}")
+        print("f (Hz)  hard above soft  very hard above soft  (fraction of the pairs)")
+        for f, h, v in zip(r["freqs_hz"], r["hard_above_soft"], r["very_hard_above_soft"]):
+            print(f"{f:6.1f}  {h:15.2f}  {v:20.2f}")
+        return 0
     if a.evidence_hard:
         r = hard_peaks_reachability(presets.bogie("25ANa"), presets.track("hard_reference"),
                                     log=lambda m: print(m, flush=True))

@@ -201,6 +201,19 @@ def test_hard_reachability_evidence_search_runs():
 
 
 
+def test_low_band_ordering_evidence():
+    """``python scripts/identify_paper.py --evidence-low-band`` at a small effort, and what it shows.
+
+    Tracks sampled in the documented ranges: a stiffer track's Fig. 8 curve lies above the
+    soft one's at 2 Hz (the bogie behind the wheel stiffness-controlled) and below it at
+    10 and 18 Hz (mass-controlled) in every pair (docs/model.md).
+    """
+    r = _script().low_band_ordering(BOGIE, n=8, freqs=[2.0, 10.0, 18.0])
+    assert min(r["tracks"].values()) >= 3
+    for key in ("hard_above_soft", "very_hard_above_soft"):
+        assert r[key] == [1.0, 0.0, 0.0], key
+
+
 def _lorentz(f, peaks):
     """A sum of resonance-like bumps ``h / (1 + ((f - f0) / 2)^2)``."""
     return sum(h / (1.0 + ((f - f0) / 2.0) ** 2) for f0, h in peaks) + 1e-3
