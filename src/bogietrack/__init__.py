@@ -10,8 +10,10 @@ Examples
 >>> system = bt.System(bt.presets.bogie("25ANa"), bt.presets.track("hard"))
 """
 
+from ._interrupt import quiet_start
 from ._threads import command_line_environment
 
+quiet_start()                # only in the bogietrack command's own process: Ctrl-C at start-up
 command_line_environment()   # only in the bogietrack command's own process: before numpy loads
 
 from . import presets  # noqa: E402

@@ -43,7 +43,8 @@ import threading
 
 from ._validation import ParameterError
 
-__all__ = ["ENV_VAR", "blas_threads", "set_blas_threads", "limit_blas", "limited"]
+__all__ = ["ENV_VAR", "blas_threads", "set_blas_threads", "limit_blas", "limited", "is_command_process",
+           "command_line_environment"]
 
 ENV_VAR = "BOGIETRACK_BLAS_THREADS"
 _UNSET = object()
@@ -103,6 +104,19 @@ def set_blas_threads(n):
     return old
 
 
+def is_command_process():
+    """Whether this process is the ``bogietrack`` command (``bogietrack ...`` or ``python -m bogietrack.cli``).
+
+    Returns
+    -------
+    bool
+    """
+    argv0 = os.path.basename(sys.argv[0]) if sys.argv else ""
+    orig = list(getattr(sys, "orig_argv", []))
+    return argv0 in ("bogietrack", "bogietrack.exe") or (
+        "-m" in orig[:-1] and orig[orig.index("-m") + 1] == "bogietrack.cli")
+
+
 def command_line_environment():
     """In the ``bogietrack`` command, before numpy loads: the limit as the BLAS variables.
 
@@ -110,13 +124,7 @@ def command_line_environment():
     (``bogietrack ...`` or ``python -m bogietrack.cli ...``) and only where the
     variables are unset; a Python session importing bogietrack is not touched.
     """
-    if "numpy" in sys.modules:
-        return
-    argv0 = os.path.basename(sys.argv[0]) if sys.argv else ""
-    orig = list(getattr(sys, "orig_argv", []))
-    command = argv0 in ("bogietrack", "bogietrack.exe") or (
-        "-m" in orig[:-1] and orig[orig.index("-m") + 1] == "bogietrack.cli")
-    if not command:
+    if "numpy" in sys.modules or not is_command_process():
         return
     try:
         limit = blas_threads()

@@ -646,12 +646,15 @@ class _Progress:
     """
 
     def __init__(self, args, interval=2.0):
+        self.interrupts = getattr(args, "interrupts", None)
         self.verbose = getattr(args, "verbose", 0)
         self.on = not getattr(args, "quiet", False) and (sys.stderr.isatty() or self.verbose > 0)
         self.interval = interval
         self.last = {}
 
     def __call__(self, event):
+        if self.interrupts is not None:
+            self.interrupts.check()    # a Ctrl-C swallowed by compiled code: stop here
         if not self.on:
             return
         line = self._task_line(event) if "task" in event else self._step_line(event)
@@ -1117,6 +1120,17 @@ def _one_line_warning(message, category, filename, lineno, file=None, line=None)
 
 
 def _main(argv):
+    from ._interrupt import Interrupts
+
+    interrupts = Interrupts()
+    try:
+        with interrupts:
+            return _run(argv, interrupts)
+    except KeyboardInterrupt:  # Ctrl-C while the handler is restored
+        return 130
+
+
+def _run(argv, interrupts):
     from ._threads import limit_blas
 
     try:
@@ -1131,8 +1145,10 @@ def _main(argv):
             return 2
         _refuse_repeated(parser, argv)
         _check_args(args)
+        args.interrupts = interrupts
         with limit_blas():
             args.func(args)
+        interrupts.check()     # a Ctrl-C that compiled code swallowed during the work
     except _ParameterError as exc:
         print(f"bogietrack: error: {exc}", file=sys.stderr)
         return 2

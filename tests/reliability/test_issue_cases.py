@@ -144,7 +144,9 @@ def test_track_json_with_bad_plot_prints_nothing(capsys, in_tmp):
 
 def test_ctrl_c_exits_quietly_with_130(tmp_path):
     env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
-    p = subprocess.Popen([sys.executable, "-m", "bogietrack.cli", "simulate", "--t-end", "5", "--save",
+    # 100 s simulated (the largest --t-end) takes a minute or more, so the signal at 4 s
+    # always comes during the work, however fast the machine or warm the compiled cache
+    p = subprocess.Popen([sys.executable, "-m", "bogietrack.cli", "simulate", "--t-end", "100", "--save",
                           str(tmp_path / "x.npz")], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                          text=True, env=env)
     time.sleep(4.0)
@@ -153,6 +155,46 @@ def test_ctrl_c_exits_quietly_with_130(tmp_path):
     assert p.returncode == 130, (p.returncode, err)
     assert "Traceback" not in err and err.strip() == ""
     assert list(tmp_path.iterdir()) == [], "an interrupted run left a file"
+
+
+def test_ctrl_c_during_start_up_is_quiet():
+    """Ctrl-C while the command is still importing numpy and scipy: status 130, no traceback."""
+    code = ("import sys; sys.argv = ['bogietrack']; import os, signal, time; import bogietrack._threads; "
+            "os.kill(os.getpid(), signal.SIGINT); time.sleep(30); print('not stopped')")
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert (p.returncode, p.stdout, p.stderr) == (130, "", "")
+
+
+def test_ctrl_c_swallowed_by_a_compiled_callback_still_stops_the_command():
+    """A KeyboardInterrupt raised inside a callback of compiled code is swallowed there.
+
+    That is what numba's cache callback into llvmlite does with a Ctrl-C that arrives
+    while a kernel loads: the interrupt was printed with a traceback and the run went
+    on to exit 0 with its files.  Here a ctypes callback sends itself SIGINT; the
+    command's interrupt guard must record it quietly and raise it at its next check.
+    """
+    import ctypes
+
+    from bogietrack._interrupt import Interrupts
+
+    @ctypes.CFUNCTYPE(None)
+    def callback():
+        os.kill(os.getpid(), signal.SIGINT)
+        for _ in range(1000):        # the handler runs between these bytecodes
+            pass
+
+    seen = []
+    old_hook = sys.unraisablehook
+    sys.unraisablehook = seen.append
+    try:
+        with Interrupts() as guard:
+            callback()               # swallowed by ctypes: no exception here
+            with pytest.raises(KeyboardInterrupt):
+                guard.check()
+    finally:
+        sys.unraisablehook = old_hook
+    assert seen == []                # not passed on to the previous hook: nothing printed
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
 
 
 # ----------------------------------------------------------------------------- API
