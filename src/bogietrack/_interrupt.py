@@ -41,7 +41,9 @@ def quiet_start():
 class Interrupts:
     """Context manager of the command's work: each SIGINT is recorded and raised.
 
-    A ``KeyboardInterrupt`` that a callback of compiled code swallows reaches
+    Only where SIGINT has Python's default handler (or :func:`quiet_start`'s): an
+    ignored SIGINT stays ignored.  A ``KeyboardInterrupt`` that a callback of compiled
+    code swallows reaches
     :data:`sys.unraisablehook`, which would print it with a traceback; inside the
     context it is dropped there quietly (it is recorded already) and every other
     unraisable exception goes to the previous hook.  Outside the main thread (where
@@ -65,7 +67,9 @@ class Interrupts:
         self._hook(unraisable)
 
     def __enter__(self):
-        if threading.current_thread() is threading.main_thread():
+        # a SIGINT the parent ignores (a background job of a shell) stays ignored
+        if threading.current_thread() is threading.main_thread() and \
+                signal.getsignal(signal.SIGINT) in (signal.default_int_handler, _exit_at_start):
             self._previous = signal.signal(signal.SIGINT, self._handler)
             self._hook, sys.unraisablehook = sys.unraisablehook, self._unraisable
         return self

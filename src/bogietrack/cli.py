@@ -993,7 +993,7 @@ def build_parser():
     s.add_argument("--save", metavar="FILE", help="write results (.json or .npz)")
     s.set_defaults(func=_cmd_tracks)
 
-    s = sub.add_parser("identify-track", help="identify the cushion parameters (2.1) to the reference model and rewrite the <name>_reference track presets")
+    s = sub.add_parser("identify-track", help="identify the cushion parameters (2.1) to the reference model and write them as <name>_reference track files (--out DIR; the built-in presets are never changed)")
     s.add_argument("names", nargs="*", help="track types (default: soft hard very_hard)")
     s.add_argument("--out", metavar="DIR", help="directory for the TOML files (default: the current directory)")
     s.add_argument("--half-wheelbase", type=float, default=1.25, help="b (m) for the couplings")
@@ -1078,7 +1078,7 @@ def build_parser():
     _add_progress_flags(s)
     s.set_defaults(func=_cmd_simulate)
 
-    s = sub.add_parser("identify-bogie", help="identify the bogie numbers from the paper's f1-f12 and rewrite the preset")
+    s = sub.add_parser("identify-bogie", help="identify the bogie numbers from the paper's f1-f12 and write them into a copy of the preset (--out FILE; the built-in preset is never changed)")
     s.add_argument("--bogie", default="25ANa", help="bogie preset (default: 25ANa)")
     s.add_argument("--track", default="hard", help="track preset of the targets (default: hard)")
     s.add_argument("--spin", "--omega", dest="Omega", type=float, default=defaults.PAPER_SPIN,
@@ -1086,7 +1086,7 @@ def build_parser():
     s.add_argument("--max-nfev", type=int, default=60, help="least-squares evaluations (default 60)")
     s.add_argument("--out", metavar="FILE", help="preset file to write (default: ./bogie-NAME.toml, a copy of the preset)")
     s.add_argument("--table", metavar="FILE", help="write the residual table (markdown), e.g. docs/bogie-identification.md")
-    s.add_argument("--dry-run", action="store_true", help="do not rewrite the preset")
+    s.add_argument("--dry-run", action="store_true", help="write no preset file")
     s.add_argument("--json", action="store_true", help="print JSON")
     _add_progress_flags(s)
     s.set_defaults(func=_cmd_identify_bogie)

@@ -148,7 +148,7 @@ def test_ctrl_c_exits_quietly_with_130(tmp_path):
     # always comes during the work, however fast the machine or warm the compiled cache
     p = subprocess.Popen([sys.executable, "-m", "bogietrack.cli", "simulate", "--t-end", "100", "--save",
                           str(tmp_path / "x.npz")], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                         text=True, env=env)
+                         text=True, env=env, preexec_fn=_sigint_default)
     time.sleep(4.0)
     p.send_signal(signal.SIGINT)
     out, err = p.communicate(timeout=60)
@@ -161,7 +161,8 @@ def test_ctrl_c_during_start_up_is_quiet():
     """Ctrl-C while the command is still importing numpy and scipy: status 130, no traceback."""
     code = ("import sys; sys.argv = ['bogietrack']; import os, signal, time; import bogietrack._threads; "
             "os.kill(os.getpid(), signal.SIGINT); time.sleep(30); print('not stopped')")
-    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60,
+                       preexec_fn=_sigint_default)
     assert (p.returncode, p.stdout, p.stderr) == (130, "", "")
 
 
@@ -184,17 +185,24 @@ def test_ctrl_c_swallowed_by_a_compiled_callback_still_stops_the_command():
             pass
 
     seen = []
-    old_hook = sys.unraisablehook
+    old_hook, old_handler = sys.unraisablehook, signal.getsignal(signal.SIGINT)
     sys.unraisablehook = seen.append
+    signal.signal(signal.SIGINT, signal.default_int_handler)   # as in a terminal
     try:
         with Interrupts() as guard:
             callback()               # swallowed by ctypes: no exception here
             with pytest.raises(KeyboardInterrupt):
                 guard.check()
+        assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
     finally:
         sys.unraisablehook = old_hook
+        signal.signal(signal.SIGINT, old_handler)
     assert seen == []                # not passed on to the previous hook: nothing printed
-    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def _sigint_default():
+    """In a child process: SIGINT as in a terminal, even where the test runner ignores it."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
 
 
 # ----------------------------------------------------------------------------- API
