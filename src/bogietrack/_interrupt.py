@@ -42,13 +42,12 @@ class Interrupts:
     """Context manager of the command's work: each SIGINT is recorded and raised.
 
     Only where SIGINT has Python's default handler (or :func:`quiet_start`'s): an
-    ignored SIGINT stays ignored.  A ``KeyboardInterrupt`` that a callback of compiled
-    code swallows reaches
-    :data:`sys.unraisablehook`, which would print it with a traceback; inside the
-    context it is dropped there quietly (it is recorded already) and every other
-    unraisable exception goes to the previous hook.  Outside the main thread (where
-    handlers cannot be set) it does nothing but :meth:`check`.  The previous handler
-    and hook are restored on exit.
+    ignored SIGINT stays ignored.  A ``KeyboardInterrupt`` that a callback of
+    compiled code swallows reaches :data:`sys.unraisablehook`, which would print it
+    with a traceback; inside the context it is dropped there quietly (it is recorded
+    already) and every other unraisable exception goes to the previous hook.
+    Outside the main thread (where handlers cannot be set) it does nothing but
+    :meth:`check`.  The previous handler and hook are restored on exit.
     """
 
     def __init__(self):

@@ -8,9 +8,9 @@ from __future__ import annotations
 import math
 
 __all__ = ["ParameterError", "check_number", "check_int", "check_bool", "check_choice", "check_freqs",
-           "check_quantity", "check_parameters", "check_consistency", "check_options", "check_output_path", "check_output_dir",
-           "checked_function", "checked_loads", "count_check", "check_run", "check_curve", "check_progress",
-           "SOLVER_METHODS"]
+           "check_quantity", "check_parameters", "check_consistency", "check_options", "check_output_path",
+           "check_output_dir", "checked_function", "checked_loads", "count_check", "check_run", "check_curve",
+           "check_progress", "SOLVER_METHODS"]
 
 #: The :func:`scipy.integrate.solve_ivp` methods a simulation accepts.
 SOLVER_METHODS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
