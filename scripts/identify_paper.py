@@ -4,6 +4,7 @@ Run:  python scripts/identify_paper.py            (search, then write the preset
       python scripts/identify_paper.py --no-write (search only, print the parameters)
       python scripts/identify_paper.py --evidence-hard      (hard-track peaks with Sec. 4.1)
       python scripts/identify_paper.py --evidence-low-band  (0-20 Hz ordering, a few seconds)
+      python scripts/identify_paper.py --evidence-above-155 hard   (about 20 minutes per track)
 
 The search is deterministic (fixed seeds) and takes about 30 minutes of one core
 (1790 s measured with a second job on the machine, the report included): stage 1 is a block-coordinate differential evolution of the mean vertical cushions
@@ -272,6 +273,47 @@ def low_band_ordering(bogie, n=64, seed=1, freqs=None):
             "tracks": {k: int(v.shape[0]) for k, v in curves.items()}}
 
 
+def similar_above_reachability(bogie, name, maxiter=25, popsize=8, seed=3, log=None):
+    """Evidence search: how close can one track bring the three curves above 155 Hz?
+
+    Differential evolution over :data:`RANGES` of one track (the exact pinned-pinned
+    ``k3`` where it exists), the other two shipped tracks fixed, of the largest ratio of
+    the third-octave band means above 155 Hz (``band_ratio_max_above_155`` of
+    :func:`bogietrack.studies.fig8_checks`; the statement asks for <= 1.5).  Nothing
+    else is held, so a best ratio above 1.5 means that no change of that track alone
+    reaches the statement; the joint space of the three tracks is not covered.
+
+    Returns
+    -------
+    dict
+        ``track``, ``best_ratio``, ``evaluations``, ``params``.
+    """
+    from scipy.optimize import differential_evolution
+
+    f = ip.FIG8_FREQS
+    curves = ip.fig8_curves(bogie, {n: presets.track(n) for n in NAMES}, f)
+    base = presets.track(name + "_reference")
+
+    def ratio(z):
+        p = ip.unpack_parameters(z, name)
+        q = ip.exact_pinned_pinned(base.nominal_static_stiffness, p)
+        tr = ip.track_from_vector(base, p if q is None else q)
+        if tr is None:
+            return 10.0
+        c = dict(curves)
+        c[name] = np.abs(ip.DirectFRF(bogie, tr, ip.FIG8_V0).receptance(f)[ip.FIG8_OUTPUT])
+        return ip.fig8_checks(f, c)["band_ratio_max_above_155"]
+
+    def cb(xk, convergence=None):
+        if log is not None:
+            log(f"{name} above 155 Hz: best ratio {ratio(xk):.3f}")
+
+    res = differential_evolution(ratio, ip.parameter_bounds(name), maxiter=maxiter, popsize=popsize,
+                                 seed=seed, polish=False, init="sobol", callback=cb, tol=1e-8)
+    return {"track": name, "best_ratio": float(res.fun), "evaluations": int(res.nfev),
+            "params": ip.unpack_parameters(res.x, name)}
+
+
 def _yn(ok):
     return "yes" if ok else "**no**"
 
@@ -345,7 +387,14 @@ def main(argv=None):
                     help="run the hard-track reachability search (peaks of Fig. 8 with Sec. 4.1)")
     ap.add_argument("--evidence-low-band", action="store_true",
                     help="compare soft with hard and very hard tracks sampled in the ranges, 2-20 Hz")
+    ap.add_argument("--evidence-above-155", metavar="TRACK", choices=NAMES,
+                    help="search one track's ranges for the three curves alike above 155 Hz (others fixed)")
     a = ap.parse_args(argv)
+    if a.evidence_above_155:
+        r = similar_above_reachability(presets.bogie("25ANa"), a.evidence_above_155,
+                                       log=lambda m: print(m, flush=True))
+        print(json.dumps(r, indent=1))
+        return 0
     if a.evidence_low_band:
         r = low_band_ordering(presets.bogie("25ANa"))
         print(f"valid samples: {r['tracks']}")

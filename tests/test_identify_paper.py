@@ -214,6 +214,20 @@ def test_low_band_ordering_evidence():
         assert r[key] == [1.0, 0.0, 0.0], key
 
 
+def test_similar_above_evidence_search_runs():
+    """``--evidence-above-155`` at the smallest effort: its best ratio is that of its parameters."""
+    mod = _script()
+    r = mod.similar_above_reachability(BOGIE, "very_hard", maxiter=1, popsize=1, seed=5)
+    assert set(r) == {"track", "best_ratio", "evaluations", "params"} and r["evaluations"] > 0
+    base = bt.presets.track("very_hard_reference")
+    q = ip.exact_pinned_pinned(base.nominal_static_stiffness, r["params"])
+    tr = ip.track_from_vector(base, r["params"] if q is None else q)
+    f = ip.FIG8_FREQS
+    c = ip.fig8_curves(BOGIE, {"soft": bt.presets.track("soft"), "hard": bt.presets.track("hard"),
+                               "very_hard": tr}, f)
+    assert ip.fig8_checks(f, c)["band_ratio_max_above_155"] == pytest.approx(r["best_ratio"], rel=1e-12)
+
+
 def _lorentz(f, peaks):
     """A sum of resonance-like bumps ``h / (1 + ((f - f0) / 2)^2)``."""
     return sum(h / (1.0 + ((f - f0) / 2.0) ** 2) for f0, h in peaks) + 1e-3
