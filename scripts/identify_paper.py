@@ -4,7 +4,7 @@ Run:  python scripts/identify_paper.py            (search, then write the preset
       python scripts/identify_paper.py --no-write (search only, print the parameters)
       python scripts/identify_paper.py --evidence-hard      (hard-track peaks with Sec. 4.1)
       python scripts/identify_paper.py --evidence-low-band  (0-20 Hz ordering, a few seconds)
-      python scripts/identify_paper.py --evidence-above-155 hard   (about 20 minutes per track)
+      python scripts/identify_paper.py --evidence-above-155 hard   (about 10 minutes per track)
 
 The search is deterministic (fixed seeds) and takes about 30 minutes of one core
 (1790 s measured with a second job on the machine, the report included): stage 1 is a block-coordinate differential evolution of the mean vertical cushions
