@@ -443,3 +443,26 @@ def test_inconsistent_bogie_built_in_python_refused(bogie, hard, change, words):
     """
     with pytest.raises(bt.ParameterError, match=words.replace(".", r"\.")):
         bt.System(change(bogie), hard)
+
+
+def test_range_sampler_keeps_the_relations():
+    """``scripts/sample_ranges.py`` draws sets whose relations hold (only the ranges can refuse them)."""
+    import importlib.util
+
+    path = Path(__file__).resolve().parents[2] / "scripts" / "sample_ranges.py"
+    spec = importlib.util.spec_from_file_location("sample_ranges_script", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    rng = np.random.default_rng(6)
+    made = 0
+    for k in range(12):
+        b, t, v0 = mod.sample(rng, 1.0, k)
+        assert sum(s.length for s in b.wheelset.segments) == pytest.approx(b.wheelset.axle_length)
+        assert b.wheel.y_f < b.wheel.y_0 < b.wheel.y_e and 20.0 <= v0 <= 90.0
+        try:
+            bt.System(b, t, v0=v0)
+            made += 1
+        except bt.ParameterError as exc:
+            assert "plausible range" in str(exc), exc
+    assert made >= 6
+    assert mod.outcome(lambda: (_ for _ in ()).throw(bt.ParameterError("x", 1, "y")), 5).startswith("ParameterError")
