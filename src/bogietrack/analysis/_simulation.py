@@ -1086,18 +1086,29 @@ def _damped_newton(resid, x, tol, iterations):
     return x, F
 
 
-def _pseudo_transient(resid, x, tau, tol=1e-9, iterations=2000):
+def _pseudo_transient(resid, x, tau, tol=1e-9, iterations=400, patience=50):
     """Pseudo-transient continuation ``x <- x - (J + I/tau)^-1 resid(x)`` with a fixed ``tau``.
 
     It follows the relaxation ``dx/ds = -resid(x)`` with implicit steps, so it
     passes bands where ``resid`` is not monotone (where Newton's line search
-    stalls) as long as ``1/tau`` exceeds their negative slope.  Returns ``(x, F)``.
+    stalls) as long as ``1/tau`` exceeds their negative slope.  It stops at ``tol``,
+    after ``iterations`` steps, or when ``patience`` steps have not improved on the
+    smallest ``max|resid|`` (a cycle), so that a hopeless case fails in seconds.
+    Returns ``(x, F)``.
     """
     F = resid(x)
     eye = np.eye(x.size) / tau
+    best, since = np.inf, 0
     for _ in range(iterations):
-        if not np.max(np.abs(F)) > tol:
+        nf = np.max(np.abs(F))
+        if not nf > tol:
             break
+        if nf < best:
+            best, since = nf, 0
+        else:
+            since += 1
+            if since >= patience:
+                break
         x = x - np.linalg.solve(_jacobian(resid, x, F) + eye, F)
         F = resid(x)
     return x, F
