@@ -1,7 +1,7 @@
 """Sample bogie and track sets inside the plausible ranges and run every analysis on each.
 
-Every analysis must end in a result (strict-JSON ``to_dict()`` without non-finite
-numbers; a simulation may end marked failed, with its message) or in a one-line
+Every analysis must end in a result (strict-JSON ``to_dict()``, no non-finite number
+in the result's arrays; a simulation may end marked failed, with its message) or in a one-line
 ``ParameterError`` -- never another exception, a hang or a warning.  Each set
 starts from the presets (``25ANa`` and in turn ``soft``, ``hard``, ``very_hard``)
 and multiplies every positive number with a plausible range by ``exp(u)``, ``u``
@@ -71,13 +71,32 @@ def sample(rng, spread, k):
     return b, t, float(rng.uniform(20.0, 90.0))
 
 
+def nonfinite(obj):
+    """Whether a result holds a non-finite number in its arrays or numbers.
+
+    Read from the result's own fields (``to_dict()`` already writes non-finite
+    numbers as ``null``, so it cannot show them).
+    """
+    if dataclasses.is_dataclass(obj):
+        return any(nonfinite(getattr(obj, f.name)) for f in dataclasses.fields(obj))
+    if isinstance(obj, dict):
+        return any(nonfinite(v) for v in obj.values())
+    if isinstance(obj, (list, tuple)):
+        return any(nonfinite(v) for v in obj)
+    if isinstance(obj, np.ndarray) and obj.dtype.kind in "fc":
+        return not bool(np.all(np.isfinite(obj)))
+    if isinstance(obj, (float, complex, np.floating, np.complexfloating)):
+        return not bool(np.isfinite(obj))
+    return False
+
+
 def outcome(call, limit):
     """Run one analysis with a time limit; its outcome as a short string."""
     signal.alarm(limit)
     try:
         r = call()
-        text = json.dumps(r.to_dict(), allow_nan=True)
-        if "NaN" in text or "Infinity" in text:
+        json.dumps(r.to_dict(), allow_nan=False)        # strict JSON, as every result promises
+        if nonfinite(r):
             return "NONFINITE"
         if getattr(r, "success", True) is False:
             return "failed: " + r.message[:100]

@@ -466,3 +466,6 @@ def test_range_sampler_keeps_the_relations():
             assert "plausible range" in str(exc), exc
     assert made >= 6
     assert mod.outcome(lambda: (_ for _ in ()).throw(bt.ParameterError("x", 1, "y")), 5).startswith("ParameterError")
+    # the non-finite check reads the arrays (to_dict() would already show a NaN as null)
+    assert mod.nonfinite({"a": [np.array([1.0, np.nan])]}) and mod.nonfinite(complex(np.inf, 0.0))
+    assert not mod.nonfinite({"a": (np.arange(3.0), 2.0, "text", None)})
