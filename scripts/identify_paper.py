@@ -234,6 +234,15 @@ def hard_peaks_reachability(bogie, base, maxiter=10, popsize=6, seed=5, log=None
             "evaluations": int(res.nfev)}
 
 
+def sampled_track(base, name, z):
+    """The track of one evidence-search point: log parameters ``z`` of :data:`PARAMS`
+    (``name``'s ranges) with the exact pinned-pinned ``k3`` where it exists, else
+    ``m3 (2 pi f_pp)^2``; ``None`` where the static stiffness cannot be met."""
+    p = ip.unpack_parameters(z, name)
+    q = ip.exact_pinned_pinned(base.nominal_static_stiffness, p)
+    return ip.track_from_vector(base, p if q is None else q)
+
+
 def low_band_ordering(bogie, n=64, seed=1, freqs=None):
     """Evidence search: in 0-20 Hz, can a stiffer track's Fig. 8 curve lie above the soft one's?
 
@@ -257,11 +266,9 @@ def low_band_ordering(bogie, n=64, seed=1, freqs=None):
         bd = np.array(ip.parameter_bounds(name))
         ys = []
         for x in qmc.Sobol(len(ip.PARAMS), seed=seed).random(n):
-            p = ip.unpack_parameters(bd[:, 0] + x * (bd[:, 1] - bd[:, 0]), name)
-            q = ip.exact_pinned_pinned(base.nominal_static_stiffness, p)
-            tr = ip.track_from_vector(base, p if q is None else q)
+            tr = sampled_track(base, name, bd[:, 0] + x * (bd[:, 1] - bd[:, 0]))
             if tr is not None:
-                ys.append(np.abs(ip.DirectFRF(bogie, tr, ip.FIG8_V0).receptance(f)[ip.FIG8_OUTPUT]))
+                ys.append(ip.fig8_curves(bogie, {name: tr}, f)[name])
         curves[name] = np.array(ys).reshape(len(ys), f.size)
     s = curves["soft"]
 
@@ -295,13 +302,10 @@ def similar_above_reachability(bogie, name, maxiter=25, popsize=8, seed=3, log=N
     base = presets.track(name + "_reference")
 
     def ratio(z):
-        p = ip.unpack_parameters(z, name)
-        q = ip.exact_pinned_pinned(base.nominal_static_stiffness, p)
-        tr = ip.track_from_vector(base, p if q is None else q)
+        tr = sampled_track(base, name, z)
         if tr is None:
             return 10.0
-        c = dict(curves)
-        c[name] = np.abs(ip.DirectFRF(bogie, tr, ip.FIG8_V0).receptance(f)[ip.FIG8_OUTPUT])
+        c = dict(curves, **ip.fig8_curves(bogie, {name: tr}, f))
         return ip.fig8_checks(f, c)["band_ratio_max_above_155"]
 
     def cb(xk, convergence=None):
