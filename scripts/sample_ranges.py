@@ -1,7 +1,8 @@
 """Sample bogie and track sets inside the plausible ranges and run every analysis on each.
 
 Every analysis must end in a result (strict-JSON ``to_dict()``, no non-finite number
-in the result's arrays; a simulation may end marked failed, with its message) or in a one-line
+in the result's arrays but those it marks itself -- a reference resonance "not found";
+a simulation may end marked failed, with its message) or in a one-line
 ``ParameterError`` -- never another exception, a hang or a warning.  Each set
 starts from the presets (``25ANa`` and in turn ``soft``, ``hard``, ``very_hard``)
 and multiplies every positive number with a plausible range by ``exp(u)``, ``u``
@@ -90,13 +91,26 @@ def nonfinite(obj):
     return False
 
 
+def unexplained_nonfinite(r):
+    """:func:`nonfinite` of a result, leaving out the reference resonances that the result
+    itself marks ``"not found"`` (NaN by design, ``extra["reference_method"]``)."""
+    method = r.extra.get("reference_method") if isinstance(getattr(r, "extra", None), dict) else None
+    if method and r.reference_resonances_hz:
+        def known(d):
+            return {di: {p: [0.0 if m == "not found" else f for f, m in zip(fs, method[di][p])]
+                         for p, fs in dd.items()} for di, dd in d.items()}
+        r = dataclasses.replace(r, reference_resonances_hz=known(r.reference_resonances_hz),
+                                reference_prominence=known(r.reference_prominence))
+    return nonfinite(r)
+
+
 def outcome(call, limit):
     """Run one analysis with a time limit; its outcome as a short string."""
     signal.alarm(limit)
     try:
         r = call()
         json.dumps(r.to_dict(), allow_nan=False)        # strict JSON, as every result promises
-        if nonfinite(r):
+        if unexplained_nonfinite(r):
             return "NONFINITE"
         if getattr(r, "success", True) is False:
             return "failed: " + r.message[:100]

@@ -469,3 +469,35 @@ def test_range_sampler_keeps_the_relations():
     # the non-finite check reads the arrays (to_dict() would already show a NaN as null)
     assert mod.nonfinite({"a": [np.array([1.0, np.nan])]}) and mod.nonfinite(complex(np.inf, 0.0))
     assert not mod.nonfinite({"a": (np.arange(3.0), 2.0, "text", None)})
+
+
+def test_reference_resonance_not_found_is_explained(tmp_path):
+    """A reference resonance the search cannot find is NaN only with "not found" beside it.
+
+    Found by ``scripts/sample_ranges.py`` (its first set for seed 7): the lateral
+    anti-phase resonance between sleepers of a heavily damped support is neither a
+    peak nor a peak of the less damped track.  The result says so in
+    ``extra["reference_method"]``, its JSON has ``null`` there, the table says
+    "not found" and the figure draws the others.
+    """
+    import importlib.util
+
+    path = Path(__file__).resolve().parents[2] / "scripts" / "sample_ranges.py"
+    spec = importlib.util.spec_from_file_location("sample_ranges_script", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    b, t, v0 = mod.sample(np.random.default_rng(7), 0.5, 0)
+    r = bt.System(b, t, v0=v0).track_receptance()
+    method = r.extra["reference_method"]
+    missing = [(di, p, i) for di, d in r.reference_resonances_hz.items() for p, fs in d.items()
+               for i, f in enumerate(fs) if not np.isfinite(f)]
+    assert missing                                   # the case still has one
+    for di, p, i in missing:
+        assert method[di][p][i] == "not found"
+    assert all(np.isfinite(r.reference_resonances_hz[di][p][i]) for di in method for p in method[di]
+               for i, m in enumerate(method[di][p]) if m != "not found")
+    json.dumps(r.to_dict(), allow_nan=False)
+    r.plot(str(tmp_path / "track.png"))
+    from bogietrack.results import TracksComparison
+
+    assert "not found" in TracksComparison(results=[r]).table()

@@ -91,7 +91,7 @@ def track_result(track: Track, half_wheelbase=1.25, freqs=None, with_reference=T
     freqs = DEFAULT_FREQS if freqs is None else check_number("freqs", freqs, low=0.0, high=1300.0)
     freqs = np.atleast_1d(freqs)
     tm = TrackModel(track, half_wheelbase=half_wheelbase)
-    cush, ref, res, rres, prom, rprom, roll = {}, {}, {}, {}, {}, {}, {}
+    cush, ref, res, rres, prom, rprom, rmeth, roll = {}, {}, {}, {}, {}, {}, {}, {}
     natural = {}
     for di in _DIRS:
         cush[di], ref[di], res[di], prom[di], roll[di], natural[di] = {}, {}, {}, {}, {}, {}
@@ -99,6 +99,7 @@ def track_result(track: Track, half_wheelbase=1.25, freqs=None, with_reference=T
             rr = reference.resonances(track.rail, track.support, track.sleeper_spacing, direction=di)
             rres[di] = {p: list(map(float, rr[p])) for p in _POS}
             rprom[di] = {p: list(map(float, rr["prominence"][p])) for p in _POS}
+            rmeth[di] = {p: list(rr["method"][p]) for p in _POS}
         for p in _POS:
             a = tm.receptance(freqs, di, p, cushions="one", lock_roll=True)
             cush[di][p] = a
@@ -122,6 +123,8 @@ def track_result(track: Track, half_wheelbase=1.25, freqs=None, with_reference=T
         "nominal_static_stiffness_n_per_m": track.nominal_static_stiffness,
     }
     if with_reference:
+        # how each reference resonance was found; "not found" where its frequency is NaN
+        extra["reference_method"] = rmeth
         extra["modal_energies"] = _modal_energies(freqs, cush, ref, rres, rprom)
     if with_reference:
         extra["reference_static_stiffness_n_per_m"] = {

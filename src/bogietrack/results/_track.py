@@ -35,7 +35,9 @@ class TrackResult(Result):
         Same for the reference model (UIC60 Timoshenko rail on discrete supports).
     resonances_hz, reference_resonances_hz : dict
         ``{direction: {position: [f1, f2, f3]}}`` ascending (in-phase, anti-phase,
-        pinned-pinned).
+        pinned-pinned).  A reference resonance that the search did not find is NaN
+        (``null`` in JSON) with ``"not found"`` in ``extra["reference_method"]``,
+        which records how each was found (:func:`bogietrack.track.reference.resonances`).
     prominence, reference_prominence : dict
         Peak prominence of each resonance (<= 1: no peak).
     static_stiffness_vertical_n_per_m, static_stiffness_lateral_n_per_m : float
@@ -106,7 +108,8 @@ class TrackResult(Result):
                     ax[1, j].plot(self.freqs, np.degrees(np.angle(a)), color=c, ls=":", lw=1)
             marks = self.reference_resonances_hz or self.resonances_hz
             for f in marks[di]["between_sleepers"]:
-                ax[0, j].axvline(f, color="0.8", lw=0.8, zorder=0)
+                if np.isfinite(f):                     # a reference resonance not found is NaN
+                    ax[0, j].axvline(f, color="0.8", lw=0.8, zorder=0)
             _label_receptance_axes(ax[:, j], f"{self.name} track, {di} receptance")
         legend_above(fig, ax, ncol=3)
 
@@ -147,7 +150,8 @@ class TracksComparison(Result):
             for di in _DIRS:
                 for p in _POS:
                     c = "/".join(f"{f:.0f}" for f in r.resonances_hz[di][p])
-                    ref = ("/".join(f"{f:.0f}" for f in r.reference_resonances_hz[di][p])
+                    ref = ("/".join(f"{f:.0f}" if np.isfinite(f) else "not found"
+                                    for f in r.reference_resonances_hz[di][p])
                            if r.reference_resonances_hz else "-")
                     head = (f"{r.name:<10} {r.static_stiffness_vertical_n_per_m:11.3e} "
                             f"{r.static_stiffness_lateral_n_per_m:11.3e}") if first else " " * 34
