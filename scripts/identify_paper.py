@@ -5,6 +5,7 @@ Run:  python scripts/identify_paper.py            (search, then write the preset
       python scripts/identify_paper.py --evidence-hard      (hard-track peaks with Sec. 4.1)
       python scripts/identify_paper.py --evidence-low-band  (0-20 Hz ordering, a few seconds)
       python scripts/identify_paper.py --evidence-above-155 hard   (about 10 minutes per track)
+      python scripts/identify_paper.py --evidence-above-155-joint  (the three together, about 10 minutes)
 
 The search is deterministic (fixed seeds) and takes about 30 minutes of one core
 (1790 s measured with a second job on the machine, the report included): stage 1 is a block-coordinate differential evolution of the mean vertical cushions
@@ -234,13 +235,14 @@ def hard_peaks_reachability(bogie, base, maxiter=10, popsize=6, seed=5, log=None
             "evaluations": int(res.nfev)}
 
 
-def sampled_track(base, name, z):
+def sampled_track(base, name, z, contrast=0.0):
     """The track of one evidence-search point: log parameters ``z`` of :data:`PARAMS`
     (``name``'s ranges) with the exact pinned-pinned ``k3`` where it exists, else
-    ``m3 (2 pi f_pp)^2``; ``None`` where the static stiffness cannot be met."""
+    ``m3 (2 pi f_pp)^2``, and the over/between ``contrast``; ``None`` where the static
+    stiffness cannot be met."""
     p = ip.unpack_parameters(z, name)
     q = ip.exact_pinned_pinned(base.nominal_static_stiffness, p)
-    return ip.track_from_vector(base, p if q is None else q)
+    return ip.track_from_vector(base, p if q is None else q, contrast=contrast)
 
 
 def low_band_ordering(bogie, n=64, seed=1, freqs=None):
@@ -318,6 +320,177 @@ def similar_above_reachability(bogie, name, maxiter=25, popsize=8, seed=3, log=N
             "params": ip.unpack_parameters(res.x, name)}
 
 
+def soft_order_cost(bogie, z, held):
+    """Cost of one point of :func:`soft_wheelset_order` and what it measured.
+
+    ``z``: log :data:`PARAMS` of the soft track and the log contrast; ``held``: the
+    Fig. 8 curves of the hard and very hard tracks.  ``1e3`` where the static
+    stiffness cannot be met or the run fails.  The Fig. 8 statements the shipped set
+    meets that involve the soft curve are held: where the two largest peaks in
+    20-100 Hz miss 48 +/- 3 and 97 +/- 5 Hz, the heights are not hard > very hard >
+    soft or a peak above 250 Hz exceeds half the largest, the cost is ``100 +`` the
+    misses (no simulation).  Else the 0.6 s simulation of Fig. 9 (58.2 m/s) runs: ws1's
+    Q amplitude / static outside 0.10-0.18 or a strongest line of Q other than v0/l_s
+    costs ``10 +`` the miss; otherwise the cost is ``(q2 - q1) / q1``, negative where
+    ws1 >= ws2 holds.
+
+    Returns
+    -------
+    cost : float
+    info : dict or None
+        ``Q_ratio`` (ws1, ws2), the Fig. 8 checks and ``params`` where it simulated.
+    """
+    f = ip.FIG8_FREQS
+    tr = sampled_track(presets.track("soft_reference"), "soft", z[:-1], contrast=math.exp(z[-1]))
+    if tr is None:
+        return 1e3, None
+    y = ip.fig8_curves(bogie, {"soft": tr}, f)["soft"]
+    chk = ip.fig8_checks(f, dict(held, soft=y))
+    hs, hv = chk["heights_hard_vh_soft"][2], chk["heights_hard_vh_soft"][1]
+    miss = (ip.main_peaks_penalty("soft", f, y) + max(0.0, math.log(hs / hv))
+            + max(0.0, chk["max_rel_height_above_250"] - 0.5))
+    if not (chk["ok_soft_two_main_peaks"] and chk["ok_heights"] and chk["ok_no_peak_above_250"]):
+        return 100.0 + miss, None
+    s = ip.simulation_checks(bogie, {"soft": tr}, names=["soft"])["soft"]
+    q1, q2 = s["Q_ratio"]
+    lo, hi = ip.Q_BANDS["soft"][0]
+    line = max(abs(x - s["sleeper_hz"]) for x in s["Q_dominant_hz"])
+    if not s["success"]:
+        c = 1e3
+    elif not lo <= q1 <= hi or line >= 2.0:
+        c = 10.0 + ip.band_distance(q1, lo, hi) / 0.01 + (line >= 2.0)
+    else:
+        c = (q2 - q1) / q1
+    keep = ("soft_two_main_peaks", "heights_hard_vh_soft", "soft_above_fraction", "hard_above_fraction",
+            "band_ratio_max_above_155", "max_rel_height_above_250")
+    return c, {"Q_ratio": [q1, q2], "Q_dominant_hz": s["Q_dominant_hz"],
+               "fig8": {k: chk["soft"]["main_two_hz"] if k == "soft_two_main_peaks" else chk[k] for k in keep},
+               "params": dict(ip.unpack_parameters(z[:-1], "soft"), contrast=math.exp(z[-1]))}
+
+
+def soft_wheelset_order(bogie, maxiter=20, popsize=8, seed=7, log=None):
+    """Evidence search: can the soft track give ws1 >= ws2 (Fig. 9) with its Fig. 8 peaks?
+
+    Differential evolution of :func:`soft_order_cost` over the soft track's
+    :data:`RANGES` and the contrast ``c`` in :data:`CONTRAST_RANGE` (the exact
+    pinned-pinned ``k3`` where it exists), the shipped hard and very hard tracks
+    held; it stops at the first point with a negative cost (ws1 >= ws2 with the
+    statements the shipped set meets still met).
+
+    Returns
+    -------
+    dict
+        ``best_cost``, ``best`` (the ``info`` of :func:`soft_order_cost`),
+        ``evaluations``, ``simulated`` (points that met the peaks), ``feasible``
+        (also the Q band) and ``feasible_cost_range``.
+    """
+    from scipy.optimize import differential_evolution
+
+    bounds = list(ip.parameter_bounds("soft")) + [tuple(math.log(x) for x in ip.CONTRAST_RANGE)]
+    held = ip.fig8_curves(bogie, {n: presets.track(n) for n in ("hard", "very_hard")}, ip.FIG8_FREQS)
+    seen = {}
+
+    def cost(z):
+        key = tuple(np.round(z, 12))
+        if key not in seen:
+            seen[key] = soft_order_cost(bogie, z, held)
+        return seen[key][0]
+
+    def feasible():
+        return [c for c, info in seen.values() if info is not None and c < 10.0]
+
+    def cb(xk, convergence=None):
+        c = cost(xk)
+        if log is not None:
+            log(f"soft ws1 >= ws2: best cost {c:.5f}, {len(seen)} points, {len(feasible())} feasible")
+        return c < 0.0
+
+    res = differential_evolution(cost, bounds, maxiter=maxiter, popsize=popsize, seed=seed, polish=False,
+                                 init="sobol", callback=cb, tol=1e-8)
+    fe = feasible()
+    return {"best_cost": float(res.fun), "best": seen[tuple(np.round(res.x, 12))][1],
+            "evaluations": int(res.nfev), "simulated": sum(v[1] is not None for v in seen.values()),
+            "feasible": len(fe), "feasible_cost_range": [float(min(fe)), float(max(fe))] if fe else None}
+
+
+def similar_above_joint(bogie, n=512, seed=11, log=None):
+    """Evidence search over the three tracks together: the statement above 155 Hz.
+
+    Each track's Fig. 8 curve depends on its own nine parameters only, so the joint
+    space of the three tracks is the product of their three spaces: ``n`` tracks of
+    each kind (scrambled Sobol points in :data:`RANGES`, the exact pinned-pinned ``k3``
+    where it exists, the static stiffness by construction) and the shipped presets
+    give every one of the ``n^3`` triples, all of which are measured.  The largest
+    band ratio of a triple is the largest of its three pairwise ones (the largest
+    over the bands of ``max/min`` of three numbers is the largest pairwise ratio),
+    so the best triple follows from three ``n x n`` matrices.
+
+    Returns
+    -------
+    dict
+        ``bands_hz``; ``tracks``: valid samples per kind; ``best_ratio`` and
+        ``best_triple`` (the parameters) over all triples; ``fraction_within`` of the
+        triples with every band within 1.5; ``band_best_ratio``: per band, the best
+        triple for that band alone; ``band_range``: per kind and band, the smallest
+        and largest band mean (m/N) of the samples; ``pair_best_ratio``: the best
+        pair of each two kinds.
+    """
+    from scipy.stats import qmc
+
+    freqs = ip.FIG8_FREQS
+    factor = ip.FIG8_TARGETS["similar_factor"]
+    f = freqs[freqs >= ip.FIG8_TARGETS["similar_above"]]
+    logs, pars = {}, {}
+    for name in NAMES:
+        base = presets.track(name + "_reference")
+        bd = np.array(ip.parameter_bounds(name))
+        rows, ps = [np.log(ip.band_means(f, ip.fig8_curves(bogie, {name: presets.track(name)}, f)[name])[1])], ["shipped"]
+        for k, x in enumerate(qmc.Sobol(len(ip.PARAMS), seed=seed).random(n)):
+            z = bd[:, 0] + x * (bd[:, 1] - bd[:, 0])
+            tr = sampled_track(base, name, z)
+            if tr is None:
+                continue
+            rows.append(np.log(ip.band_means(f, ip.fig8_curves(bogie, {name: tr}, f)[name])[1]))
+            ps.append(ip.unpack_parameters(z, name))
+            if log is not None and (k + 1) % 64 == 0:
+                log(f"{name}: {k + 1} of {n} samples")
+        logs[name], pars[name] = np.array(rows), ps
+    bands = ip.band_means(f, np.ones(f.size))[0]
+    S, H, V = logs["soft"], logs["hard"], logs["very_hard"]
+
+    def pair(a, b):
+        return np.max(np.abs(a[:, None, :] - b[None, :, :]), axis=2)
+
+    Rsh, Rsv, Rhv = pair(S, H), pair(S, V), pair(H, V)
+    best, arg, within = np.inf, None, 0
+    for i in range(S.shape[0]):
+        m = np.maximum(np.maximum(Rsh[i][:, None], Rsv[i][None, :]), Rhv)
+        within += int(np.count_nonzero(m <= math.log(factor)))
+        j, k = np.unravel_index(int(np.argmin(m)), m.shape)
+        if m[j, k] < best:
+            best, arg = float(m[j, k]), (i, int(j), int(k))
+    band_best = []
+    for b in range(len(bands)):
+        sb, hb, vb = S[:, b], H[:, b], V[:, b]
+        # per band alone: the three numbers closest together (sorted sweep over the union)
+        allv = np.sort(np.concatenate([sb, hb, vb]))
+        lo_best = np.inf
+        for lo in allv:
+            hi = max(float(np.min(x[x >= lo])) if np.any(x >= lo) else np.inf for x in (sb, hb, vb))
+            lo_best = min(lo_best, hi - lo)
+        band_best.append(float(math.exp(lo_best)))
+    total = S.shape[0] * H.shape[0] * V.shape[0]
+    return {"bands_hz": [[round(lo, 1), round(hi, 1)] for lo, hi in bands],
+            "tracks": {k: int(v.shape[0]) for k, v in logs.items()},
+            "triples": int(total), "best_ratio": float(math.exp(best)),
+            "best_triple": {nm: pars[nm][ix] for nm, ix in zip(NAMES, arg)},
+            "fraction_within": within / total, "band_best_ratio": band_best,
+            "band_range": {nm: [[float(math.exp(a)), float(math.exp(b))] for a, b in
+                                zip(logs[nm].min(axis=0), logs[nm].max(axis=0))] for nm in NAMES},
+            "pair_best_ratio": {"soft-hard": float(math.exp(Rsh.min())), "soft-very_hard": float(math.exp(Rsv.min())),
+                                "hard-very_hard": float(math.exp(Rhv.min()))}}
+
+
 def _yn(ok):
     return "yes" if ok else "**no**"
 
@@ -358,7 +531,7 @@ def tables(rep):
         for n in ("soft", "hard", "very_hard"):
             s = sim[n]
             q1, q2 = s["Q_ratio"]
-            b1, b2 = _QB[n]
+            b1, b2 = ip.Q_BANDS[n]
             okq = b1[0] <= q1 <= b1[1] and (q1 >= q2 if b2 is None else b2[0] <= q2 <= b2[1])
             t.append(f"| {n}, {s['v0_m_per_s']} m/s (sleeper {s['sleeper_hz']:.1f} Hz, unbalance "
                      f"{s['unbalance_hz']:.2f} Hz) | Q amplitude / static, ws1 / ws2 | {paper[n][0]} | "
@@ -376,10 +549,6 @@ def tables(rep):
     return out
 
 
-_QB = {"soft": ((0.10, 0.18), None), "hard": ((0.30, 0.46), (0.13, 0.23)),
-       "very_hard": ((0.19, 0.31), (0.15, 0.25))}
-
-
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--no-write", action="store_true", help="do not rewrite the presets")
@@ -393,7 +562,28 @@ def main(argv=None):
                     help="compare soft with hard and very hard tracks sampled in the ranges, 2-20 Hz")
     ap.add_argument("--evidence-above-155", metavar="TRACK", choices=NAMES,
                     help="search one track's ranges for the three curves alike above 155 Hz (others fixed)")
+    ap.add_argument("--evidence-soft-order", action="store_true",
+                    help="search the soft track's ranges for ws1 >= ws2 in Fig. 9 with its Fig. 8 peaks")
+    ap.add_argument("--evidence-above-155-joint", metavar="N", type=int, nargs="?", const=512,
+                    help="the three tracks together: N samples of each kind (default 512), every triple")
     a = ap.parse_args(argv)
+    if a.evidence_soft_order:
+        r = soft_wheelset_order(presets.bogie("25ANa"), log=lambda m: print(m, flush=True))
+        print(json.dumps(r, indent=1))
+        return 0
+    if a.evidence_above_155_joint:
+        r = similar_above_joint(presets.bogie("25ANa"), n=a.evidence_above_155_joint,
+                                log=lambda m: print(m, flush=True))
+        print(f"valid samples {r['tracks']}, {r['triples']} triples")
+        print(f"best triple: largest band ratio {r['best_ratio']:.3f} (asked <= 1.5); "
+              f"triples with every band within 1.5: {r['fraction_within']:.3g}")
+        print("best pairs: " + ", ".join(f"{k} {v:.3f}" for k, v in r["pair_best_ratio"].items()))
+        print("band (Hz)        best triple for the band alone   band means soft / hard / very hard (m/N, min-max)")
+        for b, (lo, hi) in enumerate(r["bands_hz"]):
+            rg = "  ".join(f"{r['band_range'][nm][b][0]:.2e}-{r['band_range'][nm][b][1]:.2e}" for nm in NAMES)
+            print(f"{lo:6.1f}-{hi:6.1f}  {r['band_best_ratio'][b]:12.3f}   {rg}")
+        print(json.dumps(r["best_triple"], indent=1))
+        return 0
     if a.evidence_above_155:
         r = similar_above_reachability(presets.bogie("25ANa"), a.evidence_above_155,
                                        log=lambda m: print(m, flush=True))

@@ -228,6 +228,63 @@ def test_similar_above_evidence_search_runs():
     assert ip.fig8_checks(f, c)["band_ratio_max_above_155"] == pytest.approx(r["best_ratio"], rel=1e-12)
 
 
+def test_band_means_are_third_octave_sample_means():
+    """Bands of the statement above 155 Hz: standard third-octave bands, the mean of the samples in each."""
+    f = np.arange(100.0, 1400.0, 1.0)
+    bands, m = ip.band_means(f, f)
+    centres = [np.sqrt(lo * hi) for lo, hi in bands]
+    assert centres == pytest.approx([200, 250, 315, 400, 500, 630, 800, 1000], rel=0.02)
+    for (lo, hi), mi in zip(bands, m):
+        assert hi / lo == pytest.approx(2 ** (1 / 3)) and lo >= 155.0 and hi <= 1300.0
+        assert mi == pytest.approx(np.mean(f[(f >= lo) & (f < hi)]), rel=1e-12)
+    _, m = ip.band_means(np.array([200.0, 210.0]), np.array([1.0, 3.0]))
+    assert m[0] == 2.0 and np.all(np.isnan(m[1:]))
+
+
+def test_similar_above_joint_evidence_best_triple():
+    """``--evidence-above-155-joint`` at a small effort: the best triple's ratio, measured again on
+    its three tracks by :func:`bogietrack.studies.fig8_checks`, is the one reported, and no
+    pair or single band does worse than it (the largest over bands and pairs)."""
+    mod = _script()
+    r = mod.similar_above_joint(BOGIE, n=4)
+    assert r["triples"] == np.prod(list(r["tracks"].values())) and min(r["tracks"].values()) >= 2
+    tr = {}
+    for n, p in r["best_triple"].items():
+        if p == "shipped":
+            tr[n] = bt.presets.track(n)
+        else:
+            z = [np.log(p[k]) for k in ip.PARAMS]
+            tr[n] = mod.sampled_track(bt.presets.track(n + "_reference"), n, z)
+    f = ip.FIG8_FREQS
+    best = ip.fig8_checks(f, ip.fig8_curves(BOGIE, tr, f))["band_ratio_max_above_155"]
+    assert best == pytest.approx(r["best_ratio"], rel=1e-9)
+    assert max(r["pair_best_ratio"].values()) <= r["best_ratio"] * (1 + 1e-12)
+    assert max(r["band_best_ratio"]) <= r["best_ratio"] * (1 + 1e-12)
+    assert (r["fraction_within"] == 0.0) == (r["best_ratio"] > 1.5)
+
+
+def test_soft_order_cost_of_the_shipped_set():
+    """``--evidence-soft-order``: its cost at the shipped soft track is that track's Fig. 9 simulation,
+    ``(q2 - q1) / q1`` (positive: ws2 above ws1), and a point whose peaks miss is not simulated."""
+    import json
+    from pathlib import Path
+
+    mod = _script()
+    params = json.loads((Path(__file__).resolve().parents[1] / "docs" / "identification-paper.json")
+                        .read_text())["params"]["soft"]
+    z = np.array([np.log(params[k]) for k in ip.PARAMS] + [np.log(params["contrast"])])
+    held = ip.fig8_curves(BOGIE, {n: bt.presets.track(n) for n in ("hard", "very_hard")}, ip.FIG8_FREQS)
+    c, info = mod.soft_order_cost(BOGIE, z, held)
+    s = ip.simulation_checks(BOGIE, {"soft": bt.presets.track("soft")}, names=["soft"])["soft"]
+    q1, q2 = s["Q_ratio"]
+    assert info["Q_ratio"] == pytest.approx([q1, q2], rel=1e-6)
+    assert c == pytest.approx((q2 - q1) / q1, rel=1e-4) and c > 0.0
+    z2 = z.copy()
+    z2[0] = np.log(ip.RANGES["m1"]["soft"][0])  # light sleeper mass: the 48 Hz peak moves up
+    c2, info2 = mod.soft_order_cost(BOGIE, z2, held)
+    assert c2 >= 100.0 and info2 is None
+
+
 def _lorentz(f, peaks):
     """A sum of resonance-like bumps ``h / (1 + ((f - f0) / 2)^2)``."""
     return sum(h / (1.0 + ((f - f0) / 2.0) ** 2) for f0, h in peaks) + 1e-3

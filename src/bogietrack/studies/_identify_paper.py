@@ -442,11 +442,6 @@ def refined_peaks(freqs, y, prominence=0.02):
     return pf, y[idx]
 
 
-def _band_mean(freqs, y, lo, hi):
-    s = (freqs >= lo) & (freqs < hi)
-    return float(np.mean(y[s])) if np.any(s) else float("nan")
-
-
 def third_octave_bands(f_lo=155.0, f_hi=1300.0):
     """Third-octave bands (lower, upper edge) from the first centre above ``f_lo``."""
     centres = 1000.0 * 2.0 ** (np.arange(-30, 11) / 3.0)
@@ -456,6 +451,36 @@ def third_octave_bands(f_lo=155.0, f_hi=1300.0):
         if lo >= f_lo and hi <= f_hi:
             out.append((float(lo), float(hi)))
     return out
+
+
+def band_means(freqs, y, f_lo=FIG8_TARGETS["similar_above"], f_hi=1300.0):
+    """Band-averaged magnitude of an FRF in the third-octave bands of ``[f_lo, f_hi]``.
+
+    The measure of the Fig. 8 statement "above 155 Hz the three curves within a factor
+    1.5 of each other": the mean of the samples ``lo <= f < hi`` of each band.
+
+    Parameters
+    ----------
+    freqs : numpy.ndarray
+        Frequencies (Hz).
+    y : numpy.ndarray
+        ``|alpha|`` at ``freqs``.
+    f_lo, f_hi : float
+        The bands lie inside ``[f_lo, f_hi]`` (Hz).
+
+    Returns
+    -------
+    bands : list of (float, float)
+        Band edges (Hz).
+    means : numpy.ndarray
+        Mean of ``y`` in each band, NaN where no sample falls in it.
+    """
+    bands = third_octave_bands(f_lo, f_hi)
+    means = []
+    for lo, hi in bands:
+        s = (freqs >= lo) & (freqs < hi)
+        means.append(float(np.mean(y[s])) if np.any(s) else float("nan"))
+    return bands, np.array(means)
 
 
 def fig8_checks(freqs, curves):
@@ -505,8 +530,7 @@ def fig8_checks(freqs, curves):
     out["hard_above_fraction"] = float(np.mean(np.minimum(h[b], v[b]) >= s[b]))
     out["ok_hard_above"] = out["hard_above_fraction"] == 1.0
     ratios = []
-    for lo, hi in third_octave_bands(T["similar_above"]):
-        m = [_band_mean(freqs, c, lo, hi) for c in (s, h, v)]
+    for m in zip(*(band_means(freqs, c)[1] for c in (s, h, v))):
         if all(np.isfinite(m)):
             ratios.append(max(m) / min(m))
     out["band_ratio_max_above_155"] = float(max(ratios)) if ratios else float("nan")
@@ -572,8 +596,7 @@ def fig8_penalty(freqs, curves, breakdown=False):
         b |= (freqs >= lo) & (freqs <= hi)
     terms["hard_above"] = 3 * float(np.mean(np.maximum(0.0, np.log(s[b] * 1.05 / np.minimum(h[b], v[b])))))
     terms["similar_above"] = 0.0
-    for lo, hi in third_octave_bands(T["similar_above"]):
-        m = [_band_mean(freqs, c, lo, hi) for c in (s, h, v)]
+    for m in zip(*(band_means(freqs, c)[1] for c in (s, h, v))):
         terms["similar_above"] += max(0.0, math.log(max(m) / min(m)) - math.log(0.95 * T["similar_factor"]))
     a = freqs > T["no_peak_above"]
     terms["no_peak_above"] = sum(3 * max(0.0, float(y[a].max() / y.max()) - 0.45) for y in curves.values())
