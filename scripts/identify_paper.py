@@ -5,7 +5,9 @@ Run:  python scripts/identify_paper.py            (search, then write the preset
       python scripts/identify_paper.py --evidence-hard      (hard-track peaks with Sec. 4.1)
       python scripts/identify_paper.py --evidence-low-band  (0-20 Hz ordering, a few seconds)
       python scripts/identify_paper.py --evidence-above-155 hard   (about 10 minutes per track)
-      python scripts/identify_paper.py --evidence-above-155-joint  (the three together, about 10 minutes)
+      python scripts/identify_paper.py --evidence-above-155-joint 1024  (the three together, ~15 min)
+      python scripts/identify_paper.py --evidence-joint       (the same, met statements held, ~25 min)
+      python scripts/identify_paper.py --evidence-soft-order  (soft ws1 >= ws2 of Fig. 9, ~10 min)
 
 The search is deterministic (fixed seeds) and takes about 30 minutes of one core
 (1790 s measured with a second job on the machine, the report included): stage 1 is a block-coordinate differential evolution of the mean vertical cushions
@@ -491,6 +493,174 @@ def similar_above_joint(bogie, n=512, seed=11, log=None):
                                 "hard-very_hard": float(math.exp(Rhv.min()))}}
 
 
+def _joint_member(name, z, contrast):
+    """One pool member of :func:`joint_fig8_search`: its direct Fig. 8 curve and whether it
+    meets the statements of its own track (``None`` where the static stiffness or the exact
+    pinned-pinned ``k3`` cannot be met)."""
+    base = presets.track(name + "_reference")
+    p = ip.unpack_parameters(z, name)
+    if ip.exact_pinned_pinned(base.nominal_static_stiffness, p) is None:
+        return None
+    tr = sampled_track(base, name, z, contrast=contrast)
+    if tr is None:
+        return None
+    bogie = presets.bogie("25ANa")
+    f = ip.FIG8_FREQS
+    y = ip.fig8_curves(bogie, {name: tr}, f)[name]
+    ok = _rel_height_above_250(f, y) <= 0.5 and ip.pinned_pinned_in_range(tr)
+    if ok and name == "soft":
+        ok = ip.main_peaks_penalty("soft", f, y) == 0.0
+    if ok:  # linear Q: the shipped set's bands (soft, very hard), the sleeper line the fundamental
+        tot, sl, un = ip.q_estimate(bogie, tr, ip.SIM_CASES[name]["v0"])
+        (b1, b2) = ip.Q_BANDS[name]
+        ok = bool(np.all(sl >= 1.25 * un))
+        if name != "hard":
+            ok = ok and b1[0] <= tot[0] <= b1[1] and (b2 is None or b2[0] <= tot[1] <= b2[1])
+    if ok and name == "hard":
+        ok = ip.mode_count_penalty(bogie, tr) == 0.0
+    return y, bool(ok)
+
+
+def _rel_height_above_250(f, y):
+    """The largest peak above 250 Hz over the largest value, as :func:`bogietrack.studies.fig8_checks`."""
+    return ip.fig8_checks(f, {"soft": y, "hard": y, "very_hard": y})["max_rel_height_above_250"]
+
+
+def joint_fig8_search(bogie=None, n=512, rounds=(0.12, 0.06, 0.05, 0.04, 0.03, 0.03), per=24,
+                      parents=16, keep=40, margin=1.1, seed=17, workers=2, log=None):
+    """Evidence search over the three tracks together: the Fig. 8 statement above 155 Hz with
+    every statement the shipped set meets held.
+
+    Pools of tracks of each kind: the shipped one, ``n`` scrambled Sobol points over the documented ranges and
+    ``n`` in a box of +/- 0.5 (log) around the shipped parameters (docs/identification-paper.json),
+    then, for each entry of ``rounds``, ``per`` uniform perturbations of that half-width (log)
+    around each member of the best triples (up to ``parents`` per kind).  A member counts where
+    the static stiffness and the exact pinned-pinned ``k3`` are met, no peak above 250 Hz exceeds
+    half its largest value, both positions keep their pinned-pinned frequency in 900-1200 Hz at
+    the shipped contrast of its kind, the sleeper line of the linear Q estimate is at least
+    1.25 times the unbalance line and, soft, its two largest peaks in 20-100 Hz are 48 +/- 3 and
+    97 +/- 5 Hz and its Q estimate in 0.10-0.18, very hard, its Q estimates in 0.19-0.31 /
+    0.15-0.25, hard, the Sec. 4.1 counts hold (:func:`bogietrack.studies.mode_count_penalty`).
+    Every triple of counted members is measured (direct FRF, heights hard > very hard > soft
+    with the factor ``margin`` each, the largest third-octave ratio above 155 Hz); the ``keep``
+    best are measured again on the modal FRF of :meth:`bogietrack.System.frf` (the one of the
+    shipped tables), and the best of those that meets the held statements there is checked
+    against Sec. 4.1 (:func:`bogietrack.studies.modes_checks`) and simulated as Figs. 9-10
+    (:func:`bogietrack.studies.simulation_checks`).  Deterministic for a given
+    ``seed`` (``workers`` processes evaluate the members; 1: in this process).
+
+    Returns
+    -------
+    dict
+        ``rounds``: per round the counted members and the best direct ratio; ``best``: the
+        triple (parameters with the contrast), its modal Fig. 8 checks, its Sec. 4.1 checks
+        and its simulations, or ``None``.
+    """
+    from concurrent.futures import ProcessPoolExecutor
+    from scipy.stats import qmc
+
+    bogie = bogie or presets.bogie("25ANa")
+    f = ip.FIG8_FREQS
+    sel = (f >= 20.0) & (f <= 300.0)
+    shipped = json.loads((ROOT / "docs" / "identification-paper.json").read_text())["params"]
+    pools = {nm: {"Z": [], "Y": [], "ok": []} for nm in NAMES}
+    report = []
+
+    contrast = {nm: shipped[nm]["contrast"] for nm in NAMES}
+
+    def add(jobs):
+        args = ([j[0] for j in jobs], [j[1] for j in jobs], [contrast[j[0]] for j in jobs])
+        if workers > 1:
+            with ProcessPoolExecutor(workers) as ex:
+                out = list(ex.map(_joint_member, *args, chunksize=8))
+        else:
+            out = list(map(_joint_member, *args))
+        for (nm, z), r in zip(jobs, out):
+            if r is not None:
+                pools[nm]["Z"].append(np.asarray(z))
+                pools[nm]["Y"].append(r[0])
+                pools[nm]["ok"].append(r[1])
+
+    def triples():
+        L, H, I = {}, {}, {}
+        for nm in NAMES:
+            ok = np.nonzero(pools[nm]["ok"])[0]
+            Y = np.array(pools[nm]["Y"])[ok]
+            I[nm], H[nm] = ok, Y[:, sel].max(axis=1)
+            L[nm] = np.log(np.array([ip.band_means(f, y)[1] for y in Y]))
+        if any(len(I[nm]) == 0 for nm in NAMES):
+            return []
+
+        def pair(a, b):
+            return np.max(np.abs(a[:, None, :] - b[None, :, :]), axis=2)
+
+        Rsh, Rsv, Rhv = pair(L["soft"], L["hard"]), pair(L["soft"], L["very_hard"]), pair(L["hard"], L["very_hard"])
+        hv = H["hard"][:, None] > margin * H["very_hard"][None, :]
+        out = []
+        for i in range(len(I["soft"])):
+            m = np.maximum(np.maximum(Rsh[i][:, None], Rsv[i][None, :]), Rhv)
+            m = np.where(hv & (H["very_hard"][None, :] > margin * H["soft"][i]), m, np.inf)
+            flat = m.ravel()
+            for q in np.argpartition(flat, min(keep, flat.size - 1))[:keep]:
+                j, k = np.unravel_index(q, m.shape)
+                if np.isfinite(m[j, k]):
+                    out.append((float(math.exp(m[j, k])), int(I["soft"][i]), int(I["hard"][j]),
+                                int(I["very_hard"][k])))
+        return sorted(out)[:keep]
+
+    for k, nm in enumerate(NAMES):
+        bd = np.array(ip.parameter_bounds(nm))
+        z0 = np.array([math.log(shipped[nm][q]) for q in ip.PARAMS])
+        full = bd[:, 0] + qmc.Sobol(len(ip.PARAMS), seed=seed + k).random(n) * (bd[:, 1] - bd[:, 0])
+        box = z0 + 0.5 * (2 * qmc.Sobol(len(ip.PARAMS), seed=seed + 10 + k).random(n) - 1)
+        add([(nm, z) for z in np.vstack([z0, full, np.clip(box, bd[:, 0] + 1e-9, bd[:, 1] - 1e-9)])])
+    best = triples()
+    report.append({"round": 0, "counted": {nm: int(np.sum(pools[nm]["ok"])) for nm in NAMES},
+                   "best_direct_ratio": best[0][0] if best else None})
+    if log is not None:
+        log(f"round 0: {report[-1]}")
+    for r, spread in enumerate(rounds, start=1):
+        rng = np.random.default_rng([seed, r])
+        jobs = []
+        for k, nm in enumerate(NAMES):
+            bd = np.array(ip.parameter_bounds(nm))
+            members = list(dict.fromkeys(t[1 + k] for t in best))[:parents]
+            for i in members:
+                for _ in range(per):
+                    z = pools[nm]["Z"][i] + spread * rng.uniform(-1.0, 1.0, len(ip.PARAMS))
+                    jobs.append((nm, np.clip(z, bd[:, 0] + 1e-9, bd[:, 1] - 1e-9)))
+        add(jobs)
+        best = triples()
+        report.append({"round": r, "spread": spread,
+                       "counted": {nm: int(np.sum(pools[nm]["ok"])) for nm in NAMES},
+                       "best_direct_ratio": best[0][0] if best else None})
+        if log is not None:
+            log(f"round {r}: {report[-1]}")
+    modal, found = {}, None
+    for ratio, i, j, k in best:
+        curves = {}
+        for nm, ix in zip(NAMES, (i, j, k)):
+            if (nm, ix) not in modal:
+                tr = sampled_track(presets.track(nm + "_reference"), nm, pools[nm]["Z"][ix],
+                                   contrast=contrast[nm])
+                modal[(nm, ix)] = np.abs(bt.System(bogie, tr, v0=ip.FIG8_V0).frf(f).receptance["wheel"])
+            curves[nm] = modal[(nm, ix)]
+        c = ip.fig8_checks(f, curves)
+        held = c["ok_soft_two_main_peaks"] and c["ok_heights"] and c["ok_no_peak_above_250"]
+        if held and (found is None or c["band_ratio_max_above_155"] < found["fig8_modal"]["band_ratio_max_above_155"]):
+            found = {"direct_ratio": ratio, "fig8_modal": c,
+                     "params": {nm: ip.unpack_parameters(pools[nm]["Z"][ix], nm) for nm, ix in zip(NAMES, (i, j, k))}}
+    if found is not None:
+        tracks = {nm: sampled_track(presets.track(nm + "_reference"), nm,
+                                    [math.log(found["params"][nm][q]) for q in ip.PARAMS], contrast=contrast[nm])
+                  for nm in NAMES}
+        found["modes_hard"] = ip.modes_checks(bogie, tracks["hard"])
+        found["simulation"] = ip.simulation_checks(bogie, tracks)
+        for nm in NAMES:
+            found["params"][nm]["contrast"] = contrast[nm]
+    return {"rounds": report, "modal_checked": len(best), "best": found}
+
+
 def _yn(ok):
     return "yes" if ok else "**no**"
 
@@ -564,12 +734,29 @@ def main(argv=None):
                     help="search one track's ranges for the three curves alike above 155 Hz (others fixed)")
     ap.add_argument("--evidence-soft-order", action="store_true",
                     help="search the soft track's ranges for ws1 >= ws2 in Fig. 9 with its Fig. 8 peaks")
+    ap.add_argument("--evidence-joint", action="store_true",
+                    help="the three tracks together above 155 Hz with the met statements held (about 25 minutes)")
     ap.add_argument("--evidence-above-155-joint", metavar="N", type=int, nargs="?", const=512,
                     help="the three tracks together: N samples of each kind (default 512), every triple")
     a = ap.parse_args(argv)
     if a.evidence_soft_order:
         r = soft_wheelset_order(presets.bogie("25ANa"), log=lambda m: print(m, flush=True))
         print(json.dumps(r, indent=1))
+        return 0
+    if a.evidence_joint:
+        r = joint_fig8_search(log=lambda m: print(m, flush=True))
+        b = r["best"]
+        if b is None:
+            print("no triple meets the held statements on the modal FRF")
+        else:
+            c, m = b["fig8_modal"], b["modes_hard"]
+            print(f"best: largest band ratio above 155 Hz {c['band_ratio_max_above_155']:.3f} (modal; direct "
+                  f"{b['direct_ratio']:.3f}; asked <= 1.5); heights {c['heights_hard_vh_soft']}; soft peaks "
+                  f"{c['soft']['main_two_hz']}; above 250 Hz {c['max_rel_height_above_250']:.2f}; soft above "
+                  f"{c['soft_above_fraction']:.2f}, hard above {c['hard_above_fraction']:.2f}; Sec. 4.1: f1-f12 "
+                  f"within {m['max_abs_residual_percent']:.2f} %, {m['n_bending_0_250']} bending, "
+                  f"{m['n_torsion_0_1300']} torsion modes")
+        print(json.dumps(_jsonable(r), indent=1))
         return 0
     if a.evidence_above_155_joint:
         r = similar_above_joint(presets.bogie("25ANa"), n=a.evidence_above_155_joint,

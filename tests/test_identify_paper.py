@@ -285,6 +285,32 @@ def test_soft_order_cost_of_the_shipped_set():
     assert c2 >= 100.0 and info2 is None
 
 
+def test_joint_search_best_triple_meets_what_it_reports():
+    """``--evidence-joint`` at a small effort: the triple it reports meets the held statements on
+    the modal FRF, lies inside the documented ranges, and its direct-FRF ratio is that of its
+    three tracks measured again."""
+    mod = _script()
+    r = mod.joint_fig8_search(n=16, rounds=(0.1,), per=3, keep=5, workers=1)
+    assert [x["round"] for x in r["rounds"]] == [0, 1]
+    b = r["best"]
+    assert b is not None
+    c = b["fig8_modal"]
+    assert c["ok_soft_two_main_peaks"] and c["ok_heights"] and c["ok_no_peak_above_250"]
+    tr = {}
+    for n, p in b["params"].items():
+        for k, v in p.items():
+            lo, hi = ip.CONTRAST_RANGE if k == "contrast" else ip.RANGES[k][n]
+            assert lo <= v <= hi, (n, k, v)
+        tr[n] = mod.sampled_track(bt.presets.track(n + "_reference"), n, [np.log(p[k]) for k in ip.PARAMS],
+                                  contrast=p["contrast"])
+        assert ip.pinned_pinned_in_range(tr[n]), n
+    f = ip.FIG8_FREQS
+    direct = ip.fig8_checks(f, ip.fig8_curves(BOGIE, tr, f))
+    assert direct["band_ratio_max_above_155"] == pytest.approx(b["direct_ratio"], rel=1e-9)
+    assert b["modes_hard"]["n_bending_0_250"] == 25  # the Wittrick-Williams count of the filter, by root search
+    assert set(b["simulation"]) == set(NAMES) and all(v["success"] for v in b["simulation"].values())
+
+
 def _lorentz(f, peaks):
     """A sum of resonance-like bumps ``h / (1 + ((f - f0) / 2)^2)``."""
     return sum(h / (1.0 + ((f - f0) / 2.0) ** 2) for f0, h in peaks) + 1e-3
