@@ -109,7 +109,7 @@ def build_tracks(params):
         t = ip.track_from_vector(base, p, contrast=p["contrast"])
         if p.get("exact_pp") or not ip.pinned_pinned_in_range(t):
             # the search's k3 = m3 (2 pi f_pp)^2 misplaces the third frequency: solve k3 exactly
-            q = ip.exact_pinned_pinned(base.nominal_static_stiffness, p)
+            q = _exact(base, p, n)
             t = ip.track_from_vector(base, q, contrast=p["contrast"])
             for _ in range(3):  # keep both positions inside 900-1200 Hz (contrast spreads them)
                 c = t.cushion
@@ -118,12 +118,22 @@ def build_tracks(params):
                 if f3[0] <= 1200.0 and f3[1] >= 900.0:
                     break
                 scale = 1199.0 / f3[0] if f3[0] > 1200.0 else 901.0 / f3[1]
-                q = ip.exact_pinned_pinned(base.nominal_static_stiffness, dict(p, f_pp=q["f_pp"] * scale))
+                q = _exact(base, dict(p, f_pp=q["f_pp"] * scale), n)
                 t = ip.track_from_vector(base, q, contrast=p["contrast"])
             params[n]["k3_exact"] = q["k3"]
             params[n]["f_pp_exact"] = q["f_pp"]
         out[n] = dataclasses.replace(t, name=n)
     return out
+
+
+def _exact(base, p, name):
+    """:func:`bogietrack.studies.exact_pinned_pinned`, refused with the parameter where no
+    ``k3`` puts the cushion's third frequency at ``f_pp`` with the static stiffness met."""
+    q = ip.exact_pinned_pinned(base.nominal_static_stiffness, p)
+    if q is None:
+        raise bt.ParameterError(f"{name}.f_pp", p["f_pp"],
+                                "a pinned-pinned frequency the cushion can reach with its static stiffness")
+    return q
 
 
 def write_presets(params, out_dir=None):

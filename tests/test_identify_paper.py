@@ -98,6 +98,27 @@ def test_direct_frf_matches_modal_frf():
     assert yd.max() == pytest.approx(ym.max(), rel=0.02)
 
 
+def test_direct_frf_equals_modal_frf_without_voigt_damping():
+    """Two implementations of the Fig. 8 receptance: the exact dynamic stiffness (no modes, no
+    Voigt term) and the modal FRF (2000 Hz basis, static residual) of the same bogie with the
+    axle's Voigt damping off agree within 1 % at every frequency of the search grid up to 1300 Hz
+    and within 0.1 % in the third-octave means above 155 Hz; with the Voigt damping on, those
+    means move by more than 10 % in some band (why the direct ranking of the joint search and the
+    modal check differ above 155 Hz, docs/model.md)."""
+    import dataclasses
+
+    b0 = dataclasses.replace(BOGIE, wheelset=dataclasses.replace(BOGIE.wheelset, bending_viscosity=0.0,
+                                                                 torsion_viscosity=0.0))
+    f = ip.FIG8_FREQS
+    t = bt.presets.track("hard")
+    yd = ip.fig8_curves(b0, {"hard": t}, f)["hard"]
+    ym = np.abs(bt.System(b0, t, v0=ip.FIG8_V0).frf(f).receptance["wheel"])
+    assert np.max(np.abs(ym / yd - 1.0)) < 0.01
+    assert np.max(np.abs(ip.band_means(f, ym)[1] / ip.band_means(f, yd)[1] - 1.0)) < 1e-3
+    yv = np.abs(bt.System(BOGIE, t, v0=ip.FIG8_V0).frf(f).receptance["wheel"])
+    assert np.max(np.abs(ip.band_means(f, yv)[1] / ip.band_means(f, yd)[1] - 1.0)) > 0.1
+
+
 def test_q_estimate_matches_simulation():
     """Linear Q estimate (sleeper line + unbalance line) against the 0.6 s simulation."""
     t = bt.presets.track("hard")
@@ -309,6 +330,18 @@ def test_joint_search_best_triple_meets_what_it_reports():
     assert direct["band_ratio_max_above_155"] == pytest.approx(b["direct_ratio"], rel=1e-9)
     assert b["modes_hard"]["n_bending_0_250"] == 25  # the Wittrick-Williams count of the filter, by root search
     assert set(b["simulation"]) == set(NAMES) and all(v["success"] for v in b["simulation"].values())
+
+
+def test_build_tracks_refuses_an_unreachable_pinned_pinned_frequency():
+    """The preset writer names the parameter when no ``k3`` gives the asked pinned-pinned frequency."""
+    import json
+    from pathlib import Path
+
+    params = json.loads((Path(__file__).resolve().parents[1] / "docs" / "identification-paper.json")
+                        .read_text())["params"]
+    params["very_hard"].update(m3=6.0, f_pp=1200.0)  # light rail seat, stiff pad: k1 would be negative
+    with pytest.raises(bt.ParameterError, match="very_hard.f_pp"):
+        _script().build_tracks(params)
 
 
 def _lorentz(f, peaks):

@@ -92,7 +92,10 @@ class DirectFRF:
 
     Bending assembly (3.4), (3.5) at ``Omega = v0/r0`` and both torsion assemblies, joined
     by the linearised creep ``F_11 (w' + r_0 theta')``, discrete and mean track dampers; the
-    axle's Voigt damping is left out.  Against the modal FRF: peaks within 1 Hz, main height 2 %.
+    axle's Voigt damping is left out.  Against the modal FRF: peaks within 1 Hz, main height 2 %;
+    with the Voigt damping off in both, within 0.1 % at every frequency to 1300 Hz.  Above
+    155 Hz that damping moves the third-octave means by up to 27 %, so statements there are
+    measured on the modal FRF.
 
     Parameters
     ----------
