@@ -531,18 +531,25 @@ def _joint_member(name, z, contrast):
     return y, bool(ok)
 
 
+def _modal_curve(name, z, contrast):
+    """The Fig. 8 curve of one pool member on the modal FRF of :meth:`bogietrack.System.frf`."""
+    tr = sampled_track(presets.track(name + "_reference"), name, z, contrast=contrast)
+    return np.abs(bt.System(presets.bogie("25ANa"), tr, v0=ip.FIG8_V0).frf(ip.FIG8_FREQS).receptance["wheel"])
+
+
 def _rel_height_above_250(f, y):
     """The largest peak above 250 Hz over the largest value, as :func:`bogietrack.studies.fig8_checks`."""
     return ip.fig8_checks(f, {"soft": y, "hard": y, "very_hard": y})["max_rel_height_above_250"]
 
 
-def joint_fig8_search(bogie=None, n=512, rounds=(0.12, 0.06, 0.05, 0.04, 0.03, 0.03), per=24,
-                      parents=16, keep=40, margin=1.1, seed=17, workers=2, log=None):
+def joint_fig8_search(n=512, rounds=(0.12, 0.06, 0.05, 0.04, 0.03, 0.03), per=24, parents=16, keep=40,
+                      margin=1.1, seed=17, workers=2, modal_ranking=False, log=None):
     """Evidence search over the three tracks together: the Fig. 8 statement above 155 Hz with
     every statement the shipped set meets held.
 
-    Pools of tracks of each kind: the shipped one, ``n`` scrambled Sobol points over the documented ranges and
-    ``n`` in a box of +/- 0.5 (log) around the shipped parameters (docs/identification-paper.json),
+    The bogie is the shipped 25ANa.  Pools of tracks of each kind: the shipped one, ``n``
+    scrambled Sobol points over the documented ranges and ``n`` in a box of +/- 0.5 (log)
+    around the shipped parameters (docs/identification-paper.json),
     then, for each entry of ``rounds``, ``per`` uniform perturbations of that half-width (log)
     around each member of the best triples (up to ``parents`` per kind).  A member counts where
     the static stiffness and the exact pinned-pinned ``k3`` are met, no peak above 250 Hz exceeds
@@ -557,7 +564,11 @@ def joint_fig8_search(bogie=None, n=512, rounds=(0.12, 0.06, 0.05, 0.04, 0.03, 0
     shipped tables), and the best of those that meets the held statements there is checked
     against Sec. 4.1 (:func:`bogietrack.studies.modes_checks`) and simulated as Figs. 9-10
     (:func:`bogietrack.studies.simulation_checks`).  Deterministic for a given
-    ``seed`` (``workers`` processes evaluate the members; 1: in this process).
+    ``seed`` (``workers`` processes evaluate the members; 1: in this process).  With
+    ``modal_ranking`` the ``keep`` best triples of every round are measured on the modal FRF
+    and the parents of the next round are taken in that order (the triples that meet the held
+    statements there first, then by their ratio), so that the search follows the modal FRF,
+    whose band means above 155 Hz the direct one misses by the axle's Voigt damping.
 
     Returns
     -------
@@ -569,7 +580,7 @@ def joint_fig8_search(bogie=None, n=512, rounds=(0.12, 0.06, 0.05, 0.04, 0.03, 0
     from concurrent.futures import ProcessPoolExecutor
     from scipy.stats import qmc
 
-    bogie = bogie or presets.bogie("25ANa")
+    bogie = presets.bogie("25ANa")
     f = ip.FIG8_FREQS
     sel = (f >= 20.0) & (f <= 300.0)
     shipped = json.loads((ROOT / "docs" / "identification-paper.json").read_text())["params"]
@@ -629,12 +640,37 @@ def joint_fig8_search(bogie=None, n=512, rounds=(0.12, 0.06, 0.05, 0.04, 0.03, 0
                    "best_direct_ratio": best[0][0] if best else None})
     if log is not None:
         log(f"round 0: {report[-1]}")
+    modal, checked = {}, []
+
+    def modal_checks(cands):
+        """``(held, ratio, checks, triple)`` of the candidates on the modal FRF, best first."""
+        need = list(dict.fromkeys((nm, ix) for t in cands for nm, ix in zip(NAMES, t[1:])
+                                  if (nm, ix) not in modal))
+        args = ([a for a, _ in need], [pools[a]["Z"][ix] for a, ix in need], [contrast[a] for a, _ in need])
+        if workers > 1 and need:
+            with ProcessPoolExecutor(workers) as ex:
+                out = list(ex.map(_modal_curve, *args))
+        else:
+            out = list(map(_modal_curve, *args))
+        modal.update(zip(need, out))
+        res = []
+        for t in cands:
+            c = ip.fig8_checks(f, {nm: modal[(nm, ix)] for nm, ix in zip(NAMES, t[1:])})
+            held = c["ok_soft_two_main_peaks"] and c["ok_heights"] and c["ok_no_peak_above_250"]
+            res.append((not held, c["band_ratio_max_above_155"], c, t))
+        return sorted(res, key=lambda x: (x[0], x[1]))
+
     for r, spread in enumerate(rounds, start=1):
         rng = np.random.default_rng([seed, r])
         jobs = []
+        if modal_ranking:
+            checked.extend(best)
+            order = [x[3] for x in modal_checks(best)]
+        else:
+            order = best
         for k, nm in enumerate(NAMES):
             bd = np.array(ip.parameter_bounds(nm))
-            members = list(dict.fromkeys(t[1 + k] for t in best))[:parents]
+            members = list(dict.fromkeys(t[1 + k] for t in order))[:parents]
             for i in members:
                 for _ in range(per):
                     z = pools[nm]["Z"][i] + spread * rng.uniform(-1.0, 1.0, len(ip.PARAMS))
@@ -646,18 +682,11 @@ def joint_fig8_search(bogie=None, n=512, rounds=(0.12, 0.06, 0.05, 0.04, 0.03, 0
                        "best_direct_ratio": best[0][0] if best else None})
         if log is not None:
             log(f"round {r}: {report[-1]}")
-    modal, found = {}, None
-    for ratio, i, j, k in best:
-        curves = {}
-        for nm, ix in zip(NAMES, (i, j, k)):
-            if (nm, ix) not in modal:
-                tr = sampled_track(presets.track(nm + "_reference"), nm, pools[nm]["Z"][ix],
-                                   contrast=contrast[nm])
-                modal[(nm, ix)] = np.abs(bt.System(bogie, tr, v0=ip.FIG8_V0).frf(f).receptance["wheel"])
-            curves[nm] = modal[(nm, ix)]
-        c = ip.fig8_checks(f, curves)
-        held = c["ok_soft_two_main_peaks"] and c["ok_heights"] and c["ok_no_peak_above_250"]
-        if held and (found is None or c["band_ratio_max_above_155"] < found["fig8_modal"]["band_ratio_max_above_155"]):
+    found = None
+    # with the modal ranking, every triple measured on the modal FRF in the rounds is a candidate
+    cands = list({t[1:]: t for t in checked + best}.values())
+    for miss, ratio_m, c, (ratio, i, j, k) in modal_checks(cands):
+        if not miss and (found is None or ratio_m < found["fig8_modal"]["band_ratio_max_above_155"]):
             found = {"direct_ratio": ratio, "fig8_modal": c,
                      "params": {nm: ip.unpack_parameters(pools[nm]["Z"][ix], nm) for nm, ix in zip(NAMES, (i, j, k))}}
     if found is not None:
@@ -668,7 +697,7 @@ def joint_fig8_search(bogie=None, n=512, rounds=(0.12, 0.06, 0.05, 0.04, 0.03, 0
         found["simulation"] = ip.simulation_checks(bogie, tracks)
         for nm in NAMES:
             found["params"][nm]["contrast"] = contrast[nm]
-    return {"rounds": report, "modal_checked": len(best), "best": found}
+    return {"rounds": report, "modal_checked": len(cands), "best": found}
 
 
 def _yn(ok):
@@ -746,6 +775,8 @@ def main(argv=None):
                     help="search the soft track's ranges for ws1 >= ws2 in Fig. 9 with its Fig. 8 peaks")
     ap.add_argument("--evidence-joint", action="store_true",
                     help="the three tracks together above 155 Hz with the met statements held (about 25 minutes)")
+    ap.add_argument("--modal-ranking", action="store_true",
+                    help="with --evidence-joint: rank each round's best triples on the modal FRF (slower)")
     ap.add_argument("--evidence-above-155-joint", metavar="N", type=int, nargs="?", const=512,
                     help="the three tracks together: N samples of each kind (default 512), every triple")
     a = ap.parse_args(argv)
@@ -754,7 +785,7 @@ def main(argv=None):
         print(json.dumps(r, indent=1))
         return 0
     if a.evidence_joint:
-        r = joint_fig8_search(log=lambda m: print(m, flush=True))
+        r = joint_fig8_search(modal_ranking=a.modal_ranking, log=lambda m: print(m, flush=True))
         b = r["best"]
         if b is None:
             print("no triple meets the held statements on the modal FRF")

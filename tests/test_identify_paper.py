@@ -306,12 +306,13 @@ def test_soft_order_cost_of_the_shipped_set():
     assert c2 >= 100.0 and info2 is None
 
 
-def test_joint_search_best_triple_meets_what_it_reports():
-    """``--evidence-joint`` at a small effort: the triple it reports meets the held statements on
-    the modal FRF, lies inside the documented ranges, and its direct-FRF ratio is that of its
-    three tracks measured again."""
+@pytest.mark.parametrize("modal_ranking", [False, True])
+def test_joint_search_best_triple_meets_what_it_reports(modal_ranking):
+    """``--evidence-joint`` (and ``--modal-ranking``) at a small effort: the triple it reports meets
+    the held statements on the modal FRF, lies inside the documented ranges, and its direct-FRF
+    ratio is that of its three tracks measured again."""
     mod = _script()
-    r = mod.joint_fig8_search(n=16, rounds=(0.1,), per=3, keep=5, workers=1)
+    r = mod.joint_fig8_search(n=16, rounds=(0.1,), per=3, keep=5, workers=1, modal_ranking=modal_ranking)
     assert [x["round"] for x in r["rounds"]] == [0, 1]
     b = r["best"]
     assert b is not None
@@ -330,6 +331,8 @@ def test_joint_search_best_triple_meets_what_it_reports():
     assert direct["band_ratio_max_above_155"] == pytest.approx(b["direct_ratio"], rel=1e-9)
     assert b["modes_hard"]["n_bending_0_250"] == 25  # the Wittrick-Williams count of the filter, by root search
     assert set(b["simulation"]) == set(NAMES) and all(v["success"] for v in b["simulation"].values())
+    modal = np.abs(bt.System(BOGIE, tr["soft"], v0=ip.FIG8_V0).frf(f).receptance["wheel"])
+    assert ip.soft_main_peaks(f, modal) == pytest.approx(c["soft"]["main_two_hz"], rel=1e-9)
 
 
 def test_build_tracks_refuses_an_unreachable_pinned_pinned_frequency():
