@@ -6,7 +6,8 @@ Run:  python scripts/identify_paper.py            (search, then write the preset
       python scripts/identify_paper.py --evidence-low-band  (0-20 Hz ordering, a few seconds)
       python scripts/identify_paper.py --evidence-above-155 hard   (about 10 minutes per track)
       python scripts/identify_paper.py --evidence-above-155-joint 1024  (the three together, ~15 min)
-      python scripts/identify_paper.py --evidence-joint       (the same, met statements held, ~25 min)
+      python scripts/identify_paper.py --evidence-joint       (the same, met statements held, ~12 min)
+      python scripts/identify_paper.py --evidence-joint --modal-ranking   (ranked on the modal FRF, ~20 min)
       python scripts/identify_paper.py --evidence-soft-order  (soft ws1 >= ws2 of Fig. 9, ~10 min)
 
 The search is deterministic (fixed seeds) and takes about 30 minutes of one core
@@ -774,7 +775,7 @@ def main(argv=None):
     ap.add_argument("--evidence-soft-order", action="store_true",
                     help="search the soft track's ranges for ws1 >= ws2 in Fig. 9 with its Fig. 8 peaks")
     ap.add_argument("--evidence-joint", action="store_true",
-                    help="the three tracks together above 155 Hz with the met statements held (about 25 minutes)")
+                    help="the three tracks together above 155 Hz with the met statements held (about 12 minutes)")
     ap.add_argument("--modal-ranking", action="store_true",
                     help="with --evidence-joint: rank each round's best triples on the modal FRF (slower)")
     ap.add_argument("--evidence-above-155-joint", metavar="N", type=int, nargs="?", const=512,
