@@ -271,19 +271,19 @@ def check_parameters(obj, path):
 
 
 def check_consistency(obj, path):
-    """Check the relations between the numbers of a bogie or a track.
+    """Check the relations between the numbers of a bogie.
 
     A bogie's axle segments add up to its axle length, its rings lie on the axle,
     exactly two of them are wheels, the wheel profile is ordered
     ``y_f < y_0 < y_e`` (fillet start, nominal contact, outer edge of the tread,
-    Fig. 4: the nominal contact lies on the conical tread); Poisson's ratios are
-    below 0.5.  Anything else passes unchanged.
+    Fig. 4: the nominal contact lies on the conical tread).  Single numbers
+    (Poisson's ratios below 0.5 among them, by their plausible range) are
+    :func:`check_quantity`'s.  Anything else passes unchanged.
 
     Parameters
     ----------
     obj : object
-        A :class:`bogietrack.params.Bogie`, :class:`bogietrack.params.Track` or any
-        other object (not checked).
+        A :class:`bogietrack.params.Bogie`; any other object passes unchecked.
     path : str
         Key path of ``obj`` for the messages (``"bogie"``, ``"track"``).
 
@@ -292,7 +292,7 @@ def check_consistency(obj, path):
     object
         ``obj`` itself.
     """
-    from .params import Bogie, Track
+    from .params import Bogie
 
     if isinstance(obj, Bogie):
         ws = obj.wheelset
@@ -304,8 +304,6 @@ def check_consistency(obj, path):
             if not 0.0 < r.position < ws.axle_length:
                 raise ParameterError(f"{path}.wheelset.rings[{i}].position", r.position,
                                      f"ring outside the axle, allowed (0, {ws.axle_length:g}) m")
-        if ws.material.nu >= 0.5:
-            raise ParameterError(f"{path}.wheelset.material.nu", ws.material.nu, "allowed [0, 0.5)")
         if sum(r.kind == "wheel" for r in ws.rings) != 2:
             raise ParameterError(f"{path}.wheelset.rings", [r.kind for r in ws.rings],
                                  "a wheelset needs exactly two rings of kind 'wheel'")
@@ -316,8 +314,6 @@ def check_consistency(obj, path):
         if not w.y_0 < w.y_e:
             raise ParameterError(f"{path}.wheel.y_0", w.y_0, f"< {path}.wheel.y_e = {w.y_e} m (the nominal "
                                  "contact lies on the tread, inside its outer edge)")
-    if isinstance(obj, Track) and obj.rail.nu >= 0.5:
-        raise ParameterError(f"{path}.rail.nu", obj.rail.nu, "allowed [0, 0.5)")
     return obj
 
 
