@@ -303,7 +303,7 @@ def similar_above_reachability(bogie, name, maxiter=25, popsize=8, seed=3, log=N
     the third-octave band means above 155 Hz (``band_ratio_max_above_155`` of
     :func:`bogietrack.studies.fig8_checks`; the statement asks for <= 1.5).  Nothing
     else is held, so a best ratio above 1.5 means that no change of that track alone
-    reaches the statement; the joint space of the three tracks is not covered.
+    reaches the statement; the three together: :func:`similar_above_joint`.
 
     Returns
     -------
@@ -426,6 +426,46 @@ def soft_wheelset_order(bogie, maxiter=20, popsize=8, seed=7, log=None):
             "feasible": len(fe), "feasible_cost_range": [float(min(fe)), float(max(fe))] if fe else None}
 
 
+def best_triples(S, H, V, keep=1, allowed=None, within=None):
+    """The ``keep`` triples (soft, hard, very hard) of the smallest largest band ratio.
+
+    ``S, H, V``: log band means of the members of each kind (rows).  The largest
+    over the bands of ``max/min`` of three numbers is the largest of the three
+    pairwise ratios, so every triple follows from three pairwise matrices.
+    ``allowed(i)``: for soft member ``i`` the admissible (hard, very hard) pairs
+    (boolean matrix), or all.  Returns the list of ``(ratio, i, j, k)`` ascending,
+    the number of admissible triples within the factor ``within`` (0 if ``None``)
+    and the three pairwise matrices (log).
+    """
+    def pair(a, b):
+        return np.max(np.abs(a[:, None, :] - b[None, :, :]), axis=2)
+
+    Rsh, Rsv, Rhv = pair(S, H), pair(S, V), pair(H, V)
+    out, count = [], 0
+    for i in range(S.shape[0]):
+        m = np.maximum(np.maximum(Rsh[i][:, None], Rsv[i][None, :]), Rhv)
+        if allowed is not None:
+            m = np.where(allowed(i), m, np.inf)
+        if within is not None:
+            count += int(np.count_nonzero(m <= math.log(within)))
+        flat = m.ravel()
+        for q in np.argpartition(flat, min(keep, flat.size - 1))[:keep]:
+            if np.isfinite(flat[q]):
+                j, k = np.unravel_index(q, m.shape)
+                out.append((float(math.exp(flat[q])), i, int(j), int(k)))
+    return sorted(out)[:keep], count, (Rsh, Rsv, Rhv)
+
+
+def _map(fn, args, workers):
+    """``map(fn, *args)`` in ``workers`` processes (1: in this one)."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    if workers > 1 and args[0]:
+        with ProcessPoolExecutor(workers) as ex:
+            return list(ex.map(fn, *args, chunksize=4))
+    return list(map(fn, *args))
+
+
 def similar_above_joint(bogie, n=512, seed=11, log=None):
     """Evidence search over the three tracks together: the statement above 155 Hz.
 
@@ -470,18 +510,8 @@ def similar_above_joint(bogie, n=512, seed=11, log=None):
         logs[name], pars[name] = np.array(rows), ps
     bands = ip.band_means(f, np.ones(f.size))[0]
     S, H, V = logs["soft"], logs["hard"], logs["very_hard"]
-
-    def pair(a, b):
-        return np.max(np.abs(a[:, None, :] - b[None, :, :]), axis=2)
-
-    Rsh, Rsv, Rhv = pair(S, H), pair(S, V), pair(H, V)
-    best, arg, within = np.inf, None, 0
-    for i in range(S.shape[0]):
-        m = np.maximum(np.maximum(Rsh[i][:, None], Rsv[i][None, :]), Rhv)
-        within += int(np.count_nonzero(m <= math.log(factor)))
-        j, k = np.unravel_index(int(np.argmin(m)), m.shape)
-        if m[j, k] < best:
-            best, arg = float(m[j, k]), (i, int(j), int(k))
+    found, within, (Rsh, Rsv, Rhv) = best_triples(S, H, V, keep=1, within=factor)
+    best, arg = found[0][0], found[0][1:]
     band_best = []
     for b in range(len(bands)):
         sb, hb, vb = S[:, b], H[:, b], V[:, b]
@@ -495,7 +525,7 @@ def similar_above_joint(bogie, n=512, seed=11, log=None):
     total = S.shape[0] * H.shape[0] * V.shape[0]
     return {"bands_hz": [[round(lo, 1), round(hi, 1)] for lo, hi in bands],
             "tracks": {k: int(v.shape[0]) for k, v in logs.items()},
-            "triples": int(total), "best_ratio": float(math.exp(best)),
+            "triples": int(total), "best_ratio": best,
             "best_triple": {nm: pars[nm][ix] for nm, ix in zip(NAMES, arg)},
             "fraction_within": within / total, "band_best_ratio": band_best,
             "band_range": {nm: [[float(math.exp(a)), float(math.exp(b))] for a, b in
@@ -509,16 +539,14 @@ def _joint_member(name, z, contrast):
     meets the statements of its own track (``None`` where the static stiffness or the exact
     pinned-pinned ``k3`` cannot be met)."""
     base = presets.track(name + "_reference")
-    p = ip.unpack_parameters(z, name)
-    if ip.exact_pinned_pinned(base.nominal_static_stiffness, p) is None:
-        return None
-    tr = sampled_track(base, name, z, contrast=contrast)
+    q = ip.exact_pinned_pinned(base.nominal_static_stiffness, ip.unpack_parameters(z, name))
+    tr = None if q is None else ip.track_from_vector(base, q, contrast=contrast)
     if tr is None:
         return None
     bogie = presets.bogie("25ANa")
     f = ip.FIG8_FREQS
     y = ip.fig8_curves(bogie, {name: tr}, f)[name]
-    ok = _rel_height_above_250(f, y) <= 0.5 and ip.pinned_pinned_in_range(tr)
+    ok = ip.peak_height_above(f, y) <= 0.5 and ip.pinned_pinned_in_range(tr)
     if ok and name == "soft":
         ok = ip.main_peaks_penalty("soft", f, y) == 0.0
     if ok:  # linear Q: the shipped set's bands (soft, very hard), the sleeper line the fundamental
@@ -536,11 +564,6 @@ def _modal_curve(name, z, contrast):
     """The Fig. 8 curve of one pool member on the modal FRF of :meth:`bogietrack.System.frf`."""
     tr = sampled_track(presets.track(name + "_reference"), name, z, contrast=contrast)
     return np.abs(bt.System(presets.bogie("25ANa"), tr, v0=ip.FIG8_V0).frf(ip.FIG8_FREQS).receptance["wheel"])
-
-
-def _rel_height_above_250(f, y):
-    """The largest peak above 250 Hz over the largest value, as :func:`bogietrack.studies.fig8_checks`."""
-    return ip.fig8_checks(f, {"soft": y, "hard": y, "very_hard": y})["max_rel_height_above_250"]
 
 
 def joint_fig8_search(n=512, rounds=(0.12, 0.06, 0.05, 0.04, 0.03, 0.03), per=24, parents=16, keep=40,
@@ -578,57 +601,36 @@ def joint_fig8_search(n=512, rounds=(0.12, 0.06, 0.05, 0.04, 0.03, 0.03), per=24
         triple (parameters with the contrast), its modal Fig. 8 checks, its Sec. 4.1 checks
         and its simulations, or ``None``.
     """
-    from concurrent.futures import ProcessPoolExecutor
     from scipy.stats import qmc
 
     bogie = presets.bogie("25ANa")
     f = ip.FIG8_FREQS
     sel = (f >= 20.0) & (f <= 300.0)
     shipped = json.loads((ROOT / "docs" / "identification-paper.json").read_text())["params"]
-    pools = {nm: {"Z": [], "Y": [], "ok": []} for nm in NAMES}
+    contrast = {nm: shipped[nm]["contrast"] for nm in NAMES}
+    pools = {nm: {"Z": [], "L": [], "H": [], "ok": []} for nm in NAMES}
     report = []
 
-    contrast = {nm: shipped[nm]["contrast"] for nm in NAMES}
-
     def add(jobs):
-        args = ([j[0] for j in jobs], [j[1] for j in jobs], [contrast[j[0]] for j in jobs])
-        if workers > 1:
-            with ProcessPoolExecutor(workers) as ex:
-                out = list(ex.map(_joint_member, *args, chunksize=8))
-        else:
-            out = list(map(_joint_member, *args))
+        out = _map(_joint_member, ([j[0] for j in jobs], [j[1] for j in jobs], [contrast[j[0]] for j in jobs]),
+                   workers)
         for (nm, z), r in zip(jobs, out):
             if r is not None:
                 pools[nm]["Z"].append(np.asarray(z))
-                pools[nm]["Y"].append(r[0])
+                pools[nm]["L"].append(np.log(ip.band_means(f, r[0])[1]))
+                pools[nm]["H"].append(r[0][sel].max())
                 pools[nm]["ok"].append(r[1])
 
     def triples():
-        L, H, I = {}, {}, {}
-        for nm in NAMES:
-            ok = np.nonzero(pools[nm]["ok"])[0]
-            Y = np.array(pools[nm]["Y"])[ok]
-            I[nm], H[nm] = ok, Y[:, sel].max(axis=1)
-            L[nm] = np.log(np.array([ip.band_means(f, y)[1] for y in Y]))
+        I = {nm: np.nonzero(pools[nm]["ok"])[0] for nm in NAMES}
         if any(len(I[nm]) == 0 for nm in NAMES):
             return []
-
-        def pair(a, b):
-            return np.max(np.abs(a[:, None, :] - b[None, :, :]), axis=2)
-
-        Rsh, Rsv, Rhv = pair(L["soft"], L["hard"]), pair(L["soft"], L["very_hard"]), pair(L["hard"], L["very_hard"])
+        L = {nm: np.array(pools[nm]["L"])[I[nm]] for nm in NAMES}
+        H = {nm: np.array(pools[nm]["H"])[I[nm]] for nm in NAMES}
         hv = H["hard"][:, None] > margin * H["very_hard"][None, :]
-        out = []
-        for i in range(len(I["soft"])):
-            m = np.maximum(np.maximum(Rsh[i][:, None], Rsv[i][None, :]), Rhv)
-            m = np.where(hv & (H["very_hard"][None, :] > margin * H["soft"][i]), m, np.inf)
-            flat = m.ravel()
-            for q in np.argpartition(flat, min(keep, flat.size - 1))[:keep]:
-                j, k = np.unravel_index(q, m.shape)
-                if np.isfinite(m[j, k]):
-                    out.append((float(math.exp(m[j, k])), int(I["soft"][i]), int(I["hard"][j]),
-                                int(I["very_hard"][k])))
-        return sorted(out)[:keep]
+        found, _, _ = best_triples(L["soft"], L["hard"], L["very_hard"], keep=keep,
+                                    allowed=lambda i: hv & (H["very_hard"][None, :] > margin * H["soft"][i]))
+        return [(r, int(I["soft"][i]), int(I["hard"][j]), int(I["very_hard"][k])) for r, i, j, k in found]
 
     for k, nm in enumerate(NAMES):
         bd = np.array(ip.parameter_bounds(nm))
@@ -648,12 +650,7 @@ def joint_fig8_search(n=512, rounds=(0.12, 0.06, 0.05, 0.04, 0.03, 0.03), per=24
         need = list(dict.fromkeys((nm, ix) for t in cands for nm, ix in zip(NAMES, t[1:])
                                   if (nm, ix) not in modal))
         args = ([a for a, _ in need], [pools[a]["Z"][ix] for a, ix in need], [contrast[a] for a, _ in need])
-        if workers > 1 and need:
-            with ProcessPoolExecutor(workers) as ex:
-                out = list(ex.map(_modal_curve, *args))
-        else:
-            out = list(map(_modal_curve, *args))
-        modal.update(zip(need, out))
+        modal.update(zip(need, _map(_modal_curve, args, workers)))
         res = []
         for t in cands:
             c = ip.fig8_checks(f, {nm: modal[(nm, ix)] for nm, ix in zip(NAMES, t[1:])})
@@ -686,10 +683,11 @@ def joint_fig8_search(n=512, rounds=(0.12, 0.06, 0.05, 0.04, 0.03, 0.03), per=24
     found = None
     # with the modal ranking, every triple measured on the modal FRF in the rounds is a candidate
     cands = list({t[1:]: t for t in checked + best}.values())
-    for miss, ratio_m, c, (ratio, i, j, k) in modal_checks(cands):
-        if not miss and (found is None or ratio_m < found["fig8_modal"]["band_ratio_max_above_155"]):
-            found = {"direct_ratio": ratio, "fig8_modal": c,
-                     "params": {nm: ip.unpack_parameters(pools[nm]["Z"][ix], nm) for nm, ix in zip(NAMES, (i, j, k))}}
+    ranked = modal_checks(cands)                  # held first, then by the modal ratio
+    if ranked and not ranked[0][0]:
+        _, _, c, (ratio, i, j, k) = ranked[0]
+        found = {"direct_ratio": ratio, "fig8_modal": c,
+                 "params": {nm: ip.unpack_parameters(pools[nm]["Z"][ix], nm) for nm, ix in zip(NAMES, (i, j, k))}}
     if found is not None:
         tracks = {nm: sampled_track(presets.track(nm + "_reference"), nm,
                                     [math.log(found["params"][nm][q]) for q in ip.PARAMS], contrast=contrast[nm])

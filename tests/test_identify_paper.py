@@ -306,6 +306,20 @@ def test_soft_order_cost_of_the_shipped_set():
     assert c2 >= 100.0 and info2 is None
 
 
+def test_best_triples_against_every_triple():
+    """The triple combination of the joint searches against a brute force over every triple:
+    the same best triples in order, the same count within the factor, the constraint applied."""
+    rng = np.random.default_rng(3)
+    S, H, V = (rng.normal(0.0, 0.3, (n, 5)) for n in (6, 7, 5))
+    allowed = rng.random((6, 7, 5)) < 0.6
+    brute = sorted((float(np.exp(max(np.max([S[i], H[j], V[k]], axis=0) - np.min([S[i], H[j], V[k]], axis=0)))),
+                    i, j, k) for i in range(6) for j in range(7) for k in range(5) if allowed[i, j, k])
+    best, count, _ = _script().best_triples(S, H, V, keep=10, allowed=lambda i: allowed[i], within=1.8)
+    assert [t[1:] for t in best] == [t[1:] for t in brute[:10]]
+    assert [t[0] for t in best] == pytest.approx([t[0] for t in brute[:10]], rel=1e-12)
+    assert count == sum(t[0] <= 1.8 for t in brute)
+
+
 @pytest.mark.parametrize("modal_ranking", [False, True])
 def test_joint_search_best_triple_meets_what_it_reports(modal_ranking):
     """``--evidence-joint`` (and ``--modal-ranking``) at a small effort: the triple it reports meets

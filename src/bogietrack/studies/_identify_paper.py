@@ -93,7 +93,8 @@ class DirectFRF:
     Bending assembly (3.4), (3.5) at ``Omega = v0/r0`` and both torsion assemblies, joined
     by the linearised creep ``F_11 (w' + r_0 theta')``, discrete and mean track dampers; the
     axle's Voigt damping is left out.  Against the modal FRF: peaks within 1 Hz, main height 2 %;
-    with the Voigt damping off in both, within 0.1 % at every frequency to 1300 Hz.  Above
+    with the Voigt damping off in both, within 0.1 % at every frequency to 1300 Hz (hard
+    track, ``tests/test_identify_paper.py``).  Above
     155 Hz that damping moves the third-octave means by up to 27 %, so statements there are
     measured on the modal FRF.
 
@@ -486,6 +487,31 @@ def band_means(freqs, y, f_lo=FIG8_TARGETS["similar_above"], f_hi=1300.0):
     return bands, np.array(means)
 
 
+def peak_height_above(freqs, y, f_above=FIG8_TARGETS["no_peak_above"]):
+    """The largest peak of an FRF above ``f_above`` relative to its largest value.
+
+    The measure of the Fig. 8 statement "no resonance peak above 250 Hz": the
+    largest local maximum above ``f_above``, or the value at ``f_above`` where the
+    curve still rises there, over the curve's maximum.
+
+    Parameters
+    ----------
+    freqs : numpy.ndarray
+        Frequencies (Hz).
+    y : numpy.ndarray
+        ``|alpha|`` at ``freqs``.
+    f_above : float
+        Lower edge (Hz).
+
+    Returns
+    -------
+    float
+    """
+    a = freqs > f_above
+    _, py = refined_peaks(freqs[a], y[a], prominence=0.0) if np.sum(a) > 3 else ([], [])
+    return float(max(list(py) + [y[a][0]]) / y.max())
+
+
 def fig8_checks(freqs, curves):
     """The Fig. 8 statements measured on three curves.
 
@@ -538,13 +564,7 @@ def fig8_checks(freqs, curves):
             ratios.append(max(m) / min(m))
     out["band_ratio_max_above_155"] = float(max(ratios)) if ratios else float("nan")
     out["ok_similar_above"] = bool(ratios) and max(ratios) <= T["similar_factor"]
-    hi_peak = 0.0
-    for n, y in curves.items():
-        a = freqs > T["no_peak_above"]
-        pf, py = refined_peaks(freqs[a], y[a], prominence=0.0) if np.sum(a) > 3 else ([], [])
-        # a local maximum above 250 Hz, or the value at the edge if it is still rising
-        cand = list(py) + [y[a][0]]
-        hi_peak = max(hi_peak, float(max(cand) / y.max()))
+    hi_peak = max(peak_height_above(freqs, y) for y in curves.values())
     out["max_rel_height_above_250"] = hi_peak
     out["ok_no_peak_above_250"] = hi_peak <= 0.5
     out["n_ok"] = int(sum(bool(v) for k, v in out.items() if k.startswith("ok_")))
