@@ -119,6 +119,28 @@ def test_direct_frf_equals_modal_frf_without_voigt_damping():
     assert np.max(np.abs(ip.band_means(f, yv)[1] / ip.band_means(f, yd)[1] - 1.0)) > 0.1
 
 
+def test_direct_frf_with_voigt_damping_equals_modal_frf():
+    """The direct FRF with the axle's Voigt damping (complex EI, GJ of (3.1)) and a bearing
+    damping D_1 (zero in the preset; 2000 N m s/rad, inside its plausible range, moves the FRF by
+    4 %, so that its term is checked too) against the modal FRF of the same bogie: the exact and
+    the modal damping agree within 0.1 % at every frequency of the search grid and within 1e-4
+    in the third-octave means above 155 Hz, on every track."""
+    import dataclasses
+
+    ws = BOGIE.wheelset
+    b = dataclasses.replace(BOGIE, wheelset=dataclasses.replace(
+        ws, axle_box=dataclasses.replace(ws.axle_box, bearing_damping=2000.0)))
+    f = ip.FIG8_FREQS
+    for n in NAMES:
+        t = bt.presets.track(n)
+        yd = np.abs(ip.DirectFRF(b, t, voigt=True).receptance(f)[ip.FIG8_OUTPUT])
+        ym = np.abs(bt.System(b, t, v0=ip.FIG8_V0).frf(f).receptance["wheel"])
+        assert np.max(np.abs(ym / yd - 1.0)) < 1e-3, n
+        assert np.max(np.abs(ip.band_means(f, ym)[1] / ip.band_means(f, yd)[1] - 1.0)) < 1e-4, n
+        y0 = np.abs(ip.DirectFRF(b, t).receptance(f)[ip.FIG8_OUTPUT])
+        assert np.max(np.abs(ip.band_means(f, y0)[1] / ip.band_means(f, yd)[1] - 1.0)) > 0.1, n
+
+
 def test_q_estimate_matches_simulation():
     """Linear Q estimate (sleeper line + unbalance line) against the 0.6 s simulation."""
     t = bt.presets.track("hard")

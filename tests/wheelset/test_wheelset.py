@@ -102,6 +102,66 @@ def test_member_equals_condensed_fine_fe():
         assert np.max(np.abs(Dc - K)) < 1e-6 * np.max(np.abs(K))
 
 
+@pytest.mark.parametrize("lam", [1.0, 3.0, 6.0])
+def test_viscoelastic_member_equals_condensed_fine_fe(lam):
+    """A complex EI (the Voigt member of (3.1)_1, EI (1 + j omega e)) against a fine Hermite FE
+    mesh with the same damping, e K_beam, condensed to the member ends: both the series
+    (|lam| <= 2) and the exponential branch, with a loss factor far above steel's."""
+    from bogietrack.verification import beam_matrices
+    n = 200
+    h = L0 / n
+    k, m = beam_matrices(EI0, RA0, h)
+    om = _omega_of_lam(lam)
+    eta = 0.3                                   # omega e
+    D = np.zeros((2 * n + 2, 2 * n + 2), complex)
+    for e in range(n):
+        D[2 * e:2 * e + 4, 2 * e:2 * e + 4] += (1 + 1j * eta) * k - om ** 2 * m
+    b = np.array([0, 1, 2 * n, 2 * n + 1])
+    i = np.setdiff1d(np.arange(2 * n + 2), b)
+    Dc = D[np.ix_(b, b)] - D[np.ix_(b, i)] @ np.linalg.solve(D[np.ix_(i, i)], D[np.ix_(i, b)])
+    from bogietrack.wheelset import bending_members_stiffness
+    K = bending_members_stiffness(np.array([EI0 * (1 + 1j * eta)]), np.array([RA0]),
+                                  np.array([L0]), om)[0]
+    assert np.max(np.abs(Dc - K)) < 1e-6 * np.max(np.abs(K))
+    assert np.max(np.abs(K.imag)) > 0.05 * np.max(np.abs(K.real))
+
+
+def test_viscoelastic_torsion_member_equals_fine_fe():
+    """A complex GJ (the Voigt member of (3.1)_2) against 2000 linear elements with the same
+    damping, condensed to the ends; at omega = 0 the static stiffness."""
+    GJ, rJ, L = 8.1e10 * 1e-4, 7850 * 1e-4, 0.5
+    om = 2.3 * math.sqrt(GJ / rJ) / L
+    GJc = GJ * (1 + 0.2j)
+    n = 2000
+    h = L / n
+    ke = GJc / h * np.array([[1, -1], [-1, 1]]) - om ** 2 * rJ * h / 6 * np.array([[2, 1], [1, 2]])
+    d0 = np.full(n + 1, 2 * ke[0, 0])
+    d0[0] = d0[-1] = ke[0, 0]
+    D = np.diag(d0) + np.diag(np.full(n, ke[0, 1]), 1) + np.diag(np.full(n, ke[0, 1]), -1)
+    b, i = np.array([0, n]), np.arange(1, n)
+    Dc = D[np.ix_(b, b)] - D[np.ix_(b, i)] @ np.linalg.solve(D[np.ix_(i, i)], D[np.ix_(i, b)])
+    K = torsion_member_stiffness(GJc, rJ, L, om)
+    assert np.max(np.abs(Dc - K)) < 1e-5 * np.max(np.abs(K))
+    assert np.allclose(torsion_member_stiffness(GJc, rJ, L, 0.0), GJc / L * np.array([[1, -1], [-1, 1]]))
+
+
+def test_damped_components_have_no_natural_frequencies():
+    """The Voigt-damped components serve the frequency response; the Wittrick-Williams count
+    (of the undamped wheelset, Sec. 3.1) refuses them instead of counting a complex matrix."""
+    from bogietrack import presets
+
+    ws = WheelsetModel(presets.bogie("25ANa").wheelset)
+    for comp in (ws.bending(120.8, voigt=True), ws.torsion(voigt=True)):
+        with pytest.raises(ParameterError, match="voigt"):
+            comp.clamped_count(100.0)
+        with pytest.raises(ParameterError, match="voigt"):
+            comp.pole_factor(100.0)
+    D = ws.bending_dynamic_stiffness(2 * math.pi * 300.0, 120.8, voigt=True)
+    D0 = ws.bending_dynamic_stiffness(2 * math.pi * 300.0, 120.8)
+    assert np.max(np.abs(D - D0)) > 0.0
+    np.testing.assert_allclose(D.real, D0.real, rtol=0, atol=0.02 * np.max(np.abs(D0)))
+
+
 def test_member_clamped_count():
     lam_cc = [scipy.optimize.brentq(lambda x: math.cos(x) * math.cosh(x) - 1, (j + 0.5) * math.pi - 0.2,
                                     (j + 0.5) * math.pi + 0.2) for j in range(1, 12)]

@@ -91,12 +91,15 @@ class DirectFRF:
     """FRF of the bogie on the mean track from the exact dynamic stiffness (no modes).
 
     Bending assembly (3.4), (3.5) at ``Omega = v0/r0`` and both torsion assemblies, joined
-    by the linearised creep ``F_11 (w' + r_0 theta')``, discrete and mean track dampers; the
-    axle's Voigt damping is left out.  Against the modal FRF: peaks within 1 Hz, main height 2 %;
-    with the Voigt damping off in both, within 0.1 % at every frequency to 1300 Hz (hard
-    track, ``tests/test_identify_paper.py``).  Above
-    155 Hz that damping moves the third-octave means by up to 27 %, so statements there are
-    measured on the modal FRF.
+    by the linearised creep ``F_11 (w' + r_0 theta')``, discrete and mean track dampers.
+    With ``voigt=False`` (the identification stages 1-5 of ``scripts/identify_paper.py``,
+    as shipped) the axle's Voigt damping is left out; with ``voigt=True`` the axle members
+    carry it exactly, ``EI (1 + j omega e)`` and ``GJ (1 + j omega tau)`` of (3.1), with the
+    bearing damping ``D_1`` of (3.2)_3, as the modal model has them.  Against the modal FRF
+    (2000 Hz basis with residual, ``tests/test_identify_paper.py``): without the Voigt
+    damping in both, within 0.1 % at every frequency to 1300 Hz (hard track); with it in
+    both, within 0.07 % at every frequency and 4e-5 in the third-octave means above 155 Hz
+    (all three tracks).  Leaving it out moves those means by up to 27 %.
 
     Parameters
     ----------
@@ -104,13 +107,19 @@ class DirectFRF:
     track : Track
     v0 : float
         Train speed (m/s).
+    voigt : bool
+        Include the axle's Voigt damping and the bearing damping.
     """
 
-    def __init__(self, bogie: Bogie, track: Track, v0: float = FIG8_V0):
-        self.bogie, self.track, self.v0 = bogie, track, v0
+    def __init__(self, bogie: Bogie, track: Track, v0: float = FIG8_V0, voigt: bool = False):
+        self.bogie, self.track, self.v0, self.voigt = bogie, track, v0, bool(voigt)
         self.bm = bm = BogieModel(bogie, track)
-        self.asm = asm = bm.bending_assembly(v0 / bogie.wheel.radius)
-        self.tas = Assembly({"ws": bm.wheelset.torsion()})
+        Om = v0 / bogie.wheel.radius
+        comps = None
+        if self.voigt:
+            comps = (bm.wheelset.bending(Om, voigt=True), bm.wheelset.bending(Om, voigt=True))
+        self.asm = asm = bm.bending_assembly(Om, components=comps)
+        self.tas = Assembly({"ws": bm.wheelset.torsion(voigt=self.voigt)})
         nb, nt = asm.ndof, self.tas.ndof
         self.nb, self.nt, self.N = nb, nt, nb + 2 * nt
         tm = TrackModel(track, half_wheelbase=bogie.frame.half_wheelbase, v0=v0)
@@ -396,7 +405,7 @@ def track_from_vector(base: Track, p, contrast=0.0):
     return dataclasses.replace(base, cushion=cush, coupling=coup)
 
 
-def fig8_curves(bogie, tracks, freqs=FIG8_FREQS, v0=FIG8_V0, output=FIG8_OUTPUT):
+def fig8_curves(bogie, tracks, freqs=FIG8_FREQS, v0=FIG8_V0, output=FIG8_OUTPUT, voigt=False):
     """``|alpha|`` of the Fig. 8 output for each track.
 
     Parameters
@@ -410,13 +419,16 @@ def fig8_curves(bogie, tracks, freqs=FIG8_FREQS, v0=FIG8_V0, output=FIG8_OUTPUT)
         Speed (m/s).
     output : int
         Output row of :class:`DirectFRF` (0: the wheel).
+    voigt : bool
+        With the axle's Voigt damping (:class:`DirectFRF`).
 
     Returns
     -------
     dict
         ``{name: array}``.
     """
-    return {n: np.abs(DirectFRF(bogie, t, v0).receptance(freqs)[output]) for n, t in tracks.items()}
+    return {n: np.abs(DirectFRF(bogie, t, v0, voigt=voigt).receptance(freqs)[output])
+            for n, t in tracks.items()}
 
 
 def refined_peaks(freqs, y, prominence=0.02):

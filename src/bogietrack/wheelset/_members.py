@@ -2,7 +2,9 @@
 
 Each uniform axle segment is a member whose end forces are exact
 transcendental functions of omega: Euler-Bernoulli bending (3.1)_1 and
-St-Venant torsion (3.1)_2, both without damping.  The member relations are
+St-Venant torsion (3.1)_2, without damping, or with the Voigt damping of (3.1)
+as a complex stiffness (``bending_members_stiffness``, ``torsion_member_stiffness``;
+only for the frequency response: the root search is undamped).  The member relations are
 written with *scaled* hyperbolic functions (``cosh x, sinh x`` multiplied by
 ``2 exp(-x)``) and with cancellation-free power series for small arguments, so
 nothing overflows and nothing loses precision.  The clamped-clamped member
@@ -24,6 +26,7 @@ bending_shape_matrix, torsion_shape_matrix
 
 from __future__ import annotations
 
+import cmath
 import math
 
 import numpy as np
@@ -141,11 +144,19 @@ def bending_members_stiffness(EI, rhoA, L, omega):
     branch by branch), used by the root search where the stiffness of every
     member of a wheelset is needed at each trial frequency.
 
+    A complex ``EI`` gives the harmonic solution of a viscoelastic member: the
+    Voigt model of (3.1)_1, ``EI (V + e dV/dt)``, is ``EI (1 + j omega e)``
+    at frequency omega.  The same formulas hold for complex arguments (principal
+    fourth root, branch chosen on ``|lam|``); the result is then complex
+    symmetric.
+
     Parameters
     ----------
-    EI, rhoA, L : ndarray, shape (m,)
-        Bending stiffness (N m^2), mass per unit length (kg/m) and length (m)
-        of each member.
+    EI : ndarray, shape (m,)
+        Bending stiffness of each member (N m^2), real, or complex for a
+        viscoelastic member.
+    rhoA, L : ndarray, shape (m,)
+        Mass per unit length (kg/m) and length (m) of each member.
     omega : float
         Circular frequency (rad/s), >= 0.
 
@@ -153,17 +164,19 @@ def bending_members_stiffness(EI, rhoA, L, omega):
     -------
     ndarray, shape (m, 4, 4)
         ``out[e]`` equals ``bending_member_stiffness(EI[e], rhoA[e], L[e], omega)``
-        to round-off.
+        to round-off (real ``EI``).
     """
-    EI, rhoA, L = (np.asarray(a, dtype=float) for a in (EI, rhoA, L))
+    rhoA, L = (np.asarray(a, dtype=float) for a in (rhoA, L))
+    EI = np.asarray(EI)
+    EI = EI.astype(complex if np.iscomplexobj(EI) else float)
     lam = (omega * omega * rhoA / EI) ** 0.25 * L
-    ser = lam <= _SERIES_LIMIT
+    ser = np.abs(lam) <= _SERIES_LIMIT
     if ser.all():
         d4, q11, q12, q22, q13, q14, q24 = _series_quotients(lam)
     elif not ser.any():
         d4, q11, q12, q22, q13, q14, q24 = _exp_quotients(lam)
     else:
-        d4, q11, q12, q22, q13, q14, q24 = np.empty((7, lam.size))
+        d4, q11, q12, q22, q13, q14, q24 = np.empty((7, lam.size), dtype=lam.dtype)
         for part, fun in ((ser, _series_quotients), (~ser, _exp_quotients)):
             d4[part], q11[part], q12[part], q22[part], q13[part], q14[part], q24[part] = \
                 fun(lam[part])
@@ -386,12 +399,15 @@ def _exp_basis_many(lam, xi, nder):
 
 # ----------------------------------------------------------------------------- torsion
 def torsion_member_stiffness(GJ, rhoJ, L, omega):
-    """Exact dynamic stiffness of a uniform torsion member, (3.1)_2 undamped.
+    """Exact dynamic stiffness of a uniform torsion member, (3.1)_2.
+
+    A complex ``GJ`` gives the viscoelastic member: the Voigt model of (3.1)_2 is
+    ``GJ (1 + j omega tau)`` at frequency omega (complex symmetric result).
 
     Parameters
     ----------
-    GJ : float
-        Torsional stiffness ``G J_0`` (N m^2).
+    GJ : float or complex
+        Torsional stiffness ``G J_0`` (N m^2); complex for a viscoelastic member.
     rhoJ : float
         Polar inertia per unit length ``rho J_0`` (kg m).
     L : float
@@ -406,14 +422,19 @@ def torsion_member_stiffness(GJ, rhoJ, L, omega):
         ``K = GJ k / sin(kL) [[cos kL, -1], [-1, cos kL]]``, ``k = omega/c``,
         ``c = sqrt(GJ/rhoJ)`` (``= sqrt(G/rho)``, (3.7)).
     """
-    lam = omega * L * math.sqrt(rhoJ / GJ)
-    if lam < 1e-2:
+    if isinstance(GJ, complex):
+        lam = omega * L * cmath.sqrt(rhoJ / GJ)
+        sin, cos = cmath.sin, cmath.cos
+    else:
+        lam = omega * L * math.sqrt(rhoJ / GJ)
+        sin, cos = math.sin, math.cos
+    if abs(lam) < 1e-2:
         l2 = lam * lam
         a = 1.0 - l2 / 3.0 - l2 * l2 / 45.0 - 2.0 * l2 ** 3 / 945.0          # lam cot lam
         b = 1.0 + l2 / 6.0 + 7.0 * l2 * l2 / 360.0 + 31.0 * l2 ** 3 / 15120.0  # lam / sin lam
     else:
-        s = math.sin(lam)
-        a, b = lam * math.cos(lam) / s, lam / s
+        s = sin(lam)
+        a, b = lam * cos(lam) / s, lam / s
     f = GJ / L
     return f * np.array([[a, -b], [-b, a]])
 

@@ -291,20 +291,29 @@ class WheelsetModel:
         self.torsion_M_discrete = M
 
     # ------------------------------------------------------------------ dynamic stiffness
-    def bending_dynamic_stiffness(self, omega, Omega=0.0):
+    def bending_dynamic_stiffness(self, omega, Omega=0.0, voigt=False):
         """Hermitian bending dynamic stiffness ``D(omega, Omega)`` of the free wheelset.
 
         ``D = sum_members K_e(omega) (both planes) + K_mu - omega^2 M_d
         + j omega Omega G``, the exact counterpart of (3.4)_1-_7, _9, _10 without
         supports.  Real symmetric for ``Omega = 0``, complex Hermitian otherwise.
+
+        With ``voigt=True`` the axle members carry the Voigt damping of (3.1)_1,
+        ``EI (1 + j omega e)`` with ``e = wheelset.bending_viscosity``: the
+        harmonic response of the damped axle (complex, not Hermitian; for the
+        frequency response only).
         """
         D = self.bending_K_discrete - omega * omega * self.bending_M_discrete
         flat, EI, rhoA, L = self._bending_scatter()
+        if voigt:
+            EI = EI * (1.0 + 1j * omega * self.wheelset.bending_viscosity)
         Ke = bending_members_stiffness(EI, rhoA, L, omega)      # (members, 4, 4)
         n = self.n_bending
         # both planes of every member summed into D in one pass (shared nodes add up)
-        D += np.bincount(flat, np.concatenate([Ke.ravel(), Ke.ravel()]),
-                         minlength=n * n).reshape(n, n)
+        w = np.concatenate([Ke.ravel(), Ke.ravel()])
+        D = D + np.bincount(flat, w.real, minlength=n * n).reshape(n, n)
+        if voigt:
+            D = D + 1j * np.bincount(flat, w.imag, minlength=n * n).reshape(n, n)
         if Omega != 0.0:
             D = D + 1j * omega * Omega * self.bending_G
         return D
@@ -328,25 +337,46 @@ class WheelsetModel:
         """``J0``: clamped-clamped member frequencies below omega, both planes."""
         return 2 * sum(bending_member_clamped_count(m.EI, m.rhoA, m.L, omega) for m in self.members)
 
-    def torsion_dynamic_stiffness(self, omega):
-        """Torsion dynamic stiffness (real symmetric), counterpart of (3.4)_3, _8, _11."""
+    def torsion_dynamic_stiffness(self, omega, voigt=False):
+        """Torsion dynamic stiffness (real symmetric), counterpart of (3.4)_3, _8, _11.
+
+        With ``voigt=True`` the members carry the Voigt damping of (3.1)_2,
+        ``GJ (1 + j omega tau)`` with ``tau = wheelset.torsion_viscosity``, and the
+        bearing damping ``D_1`` of (3.2)_3 acts at both boxes (complex; for the
+        frequency response only).
+        """
         D = -omega * omega * self.torsion_M_discrete
+        if voigt:
+            D = D.astype(complex)
+            f = 1.0 + 1j * omega * self.wheelset.torsion_viscosity
+            for box in ("box0", "box1"):
+                i = self.node_index(box)
+                D[i, i] += 1j * omega * self.wheelset.axle_box.bearing_damping
         for m in self.members:
             idx = np.array([m.n0, m.n0 + 1])
-            D[np.ix_(idx, idx)] += torsion_member_stiffness(m.GJ, m.rhoJ, m.L, omega)
+            GJ = m.GJ * f if voigt else m.GJ
+            D[np.ix_(idx, idx)] += torsion_member_stiffness(GJ, m.rhoJ, m.L, omega)
         return D
 
     def torsion_clamped_count(self, omega):
         """``J0`` of the torsion members."""
         return sum(torsion_member_clamped_count(m.GJ, m.rhoJ, m.L, omega) for m in self.members)
 
-    def bending(self, Omega=0.0):
-        """Bending component (for :class:`bogietrack.numerics.Assembly`) at spin ``Omega`` (rad/s)."""
-        return _BendingComponent(self, float(check_number("Omega", Omega)))
+    def bending(self, Omega=0.0, voigt=False):
+        """Bending component (for :class:`bogietrack.numerics.Assembly`) at spin ``Omega`` (rad/s).
 
-    def torsion(self):
-        """Torsion component for :class:`bogietrack.numerics.Assembly`."""
-        return _TorsionComponent(self)
+        ``voigt=True``: with the axle's Voigt damping (:meth:`bending_dynamic_stiffness`);
+        such a component has a frequency response but no natural frequencies.
+        """
+        return _BendingComponent(self, float(check_number("Omega", Omega)), bool(voigt))
+
+    def torsion(self, voigt=False):
+        """Torsion component for :class:`bogietrack.numerics.Assembly`.
+
+        ``voigt=True``: with the Voigt and bearing damping
+        (:meth:`torsion_dynamic_stiffness`); frequency response only.
+        """
+        return _TorsionComponent(self, bool(voigt))
 
     # ------------------------------------------------------------------ shapes
     def locate(self, y):
@@ -500,11 +530,19 @@ class WheelsetModel:
         return self.axle_mass + sum(r[1] for r in self._rings) + 2 * self._box[0]
 
 
+def _undamped_only(voigt):
+    """Refuse the Wittrick-Williams count of a damped component (it has no real roots)."""
+    if voigt:
+        raise ParameterError("voigt", True, "False: natural frequencies are those of the "
+                             "undamped wheelset (Sec. 3.1); the damped component is for "
+                             "the frequency response only")
+
+
 class _BendingComponent:
     """Bending of one wheelset as an Assembly component (exact dynamic stiffness)."""
 
-    def __init__(self, model, Omega):
-        self.model, self.Omega = model, Omega
+    def __init__(self, model, Omega, voigt=False):
+        self.model, self.Omega, self.voigt = model, Omega, voigt
         self.ndof = model.n_bending
         self.dof_names = model.bending_dof_names
         self.plane = model.bending_plane()
@@ -513,13 +551,14 @@ class _BendingComponent:
         return self.model.dof_index(key)
 
     def dynamic_stiffness(self, omega):
-        return self.model.bending_dynamic_stiffness(omega, self.Omega)
+        return self.model.bending_dynamic_stiffness(omega, self.Omega, self.voigt)
 
     def real_dynamic_stiffness(self, omega):
         """``D`` without the gyroscopic part ``j omega Omega G`` (see :meth:`gyroscopic`)."""
-        return self.model.bending_dynamic_stiffness(omega, 0.0)
+        return self.model.bending_dynamic_stiffness(omega, 0.0, self.voigt)
 
     def clamped_count(self, omega):
+        _undamped_only(self.voigt)
         return self.model.bending_clamped_count(omega)
 
     def products(self, xa, wa, xb, wb):
@@ -533,6 +572,7 @@ class _BendingComponent:
 
     def pole_factor(self, omega):
         """``prod_e Delta_e^2`` (two planes) as (sign, log|.|); see Assembly.pole_free_determinant."""
+        _undamped_only(self.voigt)
         lg = 0.0
         for m in self.model.members:
             lg += 2.0 * math.log(abs(bending_member_pole_factor(m.EI, m.rhoA, m.L, omega)))
@@ -546,8 +586,8 @@ class _BendingComponent:
 class _TorsionComponent:
     """Torsion of one wheelset as an Assembly component."""
 
-    def __init__(self, model):
-        self.model = model
+    def __init__(self, model, voigt=False):
+        self.model, self.voigt = model, voigt
         self.ndof = model.n_torsion
         self.dof_names = model.torsion_dof_names
         self.plane = np.zeros(self.ndof)
@@ -558,9 +598,10 @@ class _TorsionComponent:
         return self.model.dof_index(key if "@" in key else f"theta@{key}")
 
     def dynamic_stiffness(self, omega):
-        return self.model.torsion_dynamic_stiffness(omega)
+        return self.model.torsion_dynamic_stiffness(omega, self.voigt)
 
     def clamped_count(self, omega):
+        _undamped_only(self.voigt)
         return self.model.torsion_clamped_count(omega)
 
     def products(self, xa, wa, xb, wb):
@@ -574,6 +615,7 @@ class _TorsionComponent:
 
     def pole_factor(self, omega):
         """``prod_e sin(lam_e)/lam_e``, ``lam_e = k L_e``, as (sign, log|.|)."""
+        _undamped_only(self.voigt)
         sg, lg = 1.0, 0.0
         for m in self.model.members:
             lam = omega * m.L * math.sqrt(m.rhoJ / m.GJ)
