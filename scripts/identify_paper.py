@@ -6,18 +6,22 @@ Run:  python scripts/identify_paper.py            (search, then write the preset
       python scripts/identify_paper.py --evidence-low-band  (0-20 Hz ordering, a few seconds)
       python scripts/identify_paper.py --evidence-above-155 hard   (about 10 minutes per track)
       python scripts/identify_paper.py --evidence-above-155-joint 1024  (the three together, ~15 min)
-      python scripts/identify_paper.py --evidence-joint       (the same, met statements held, ~12 min)
-      python scripts/identify_paper.py --evidence-joint --modal-ranking   (ranked on the modal FRF, ~20 min)
+      python scripts/identify_paper.py --evidence-joint       (stage 6 alone from the shipped json, ~20 min)
+      python scripts/identify_paper.py --evidence-joint --undamped-direct --joint-rounds 6 --order-sims 0
+                                         (the earlier search: ranked without the Voigt term, six rounds)
       python scripts/identify_paper.py --evidence-soft-order  (soft ws1 >= ws2 of Fig. 9, ~10 min)
 
-The search is deterministic (fixed seeds) and takes about 30 minutes of one core
-(1790 s measured with a second job on the machine, the report included): stage 1 is a block-coordinate differential evolution of the mean vertical cushions
+The search is deterministic (fixed seeds) and takes about 30 minutes of one core for stages
+1-5 and 20 minutes of two processes for stage 6: stage 1 is a block-coordinate differential evolution of the mean vertical cushions
 against the Fig. 8 statements (:func:`bogietrack.studies.identify_fig8`), stage 2
 adds the over/between contrast and the Q amplitudes of Sec. 4.3 and, on the hard track,
 the Sec. 4.1 mode counts (:func:`bogietrack.studies.identify`), stage 3 refits the hard
 track with the exact pinned-pinned frequency, stage 4 the soft track against the final
 hard and very hard curves with its two largest peaks held to the paper's, stage 5 the
-very hard track against the final soft and hard ones with the height ordering weighted.
+very hard track against the final soft and hard ones with the height ordering weighted,
+stage 6 the three tracks together (:func:`joint_fig8_search`): the statement above 155 Hz
+with every statement stages 1-5 meet held, on the direct FRF with the axle's Voigt damping,
+and the soft members simulated for the wheelset order of Fig. 9.
 The starting
 tracks are the reference-model presets ``<name>_reference`` (their lateral cushions,
 couplings other than ``k_cy``, rail and support data are kept).  The report
@@ -95,8 +99,16 @@ def run(log=None):
     pe, he = ip.identify(bogie, base, s5, names=("very_hard",), maxiter=14, popsize=7, seed=51,
                          freqs=ip.FIG8_FREQS, log=log, exact_pp=True, height_weight=10.0)
     params["very_hard"] = dict(pe["very_hard"], exact_pp=1.0)
+    # stage 6: the three tracks together (joint_fig8_search), from stages 3-5: every statement
+    # they meet held per track and per triple, the largest third-octave ratio above 155 Hz
+    # minimised on the direct FRF with the axle's Voigt damping (equal to the modal one there),
+    # the soft members simulated for ws1 >= ws2 of Fig. 9
+    r6 = joint_fig8_search(start=params, log=log)
+    if r6["best"] is not None:
+        params = {n: dict(r6["best"]["params"][n], exact_pp=1.0) for n in NAMES}
+    h6 = {"rounds": r6["rounds"], "modal_checked": r6["modal_checked"], "soft_order": r6["soft_order"]}
     return params, {"stage1": h1, "stage2a": ha, "stage2b": hb, "stage3": hc, "stage4": hd,
-                    "stage5": he}
+                    "stage5": he, "stage6": h6}
 
 
 def build_tracks(params):
@@ -426,14 +438,15 @@ def soft_wheelset_order(bogie, maxiter=20, popsize=8, seed=7, log=None):
             "feasible": len(fe), "feasible_cost_range": [float(min(fe)), float(max(fe))] if fe else None}
 
 
-def best_triples(S, H, V, keep=1, allowed=None, within=None):
+def best_triples(S, H, V, keep=1, allowed=None, within=None, per_member=False):
     """The ``keep`` triples (soft, hard, very hard) of the smallest largest band ratio.
 
     ``S, H, V``: log band means of the members of each kind (rows).  The largest
     over the bands of ``max/min`` of three numbers is the largest of the three
     pairwise ratios, so every triple follows from three pairwise matrices.
     ``allowed(i)``: for soft member ``i`` the admissible (hard, very hard) pairs
-    (boolean matrix), or all.  Returns the list of ``(ratio, i, j, k)`` ascending,
+    (boolean matrix), or all.  Returns the list of ``(ratio, i, j, k)`` ascending
+    (with ``per_member``, the ``keep`` best of every soft member ``i``, all of them),
     the number of admissible triples within the factor ``within`` (0 if ``None``)
     and the three pairwise matrices (log).
     """
@@ -453,7 +466,7 @@ def best_triples(S, H, V, keep=1, allowed=None, within=None):
             if np.isfinite(flat[q]):
                 j, k = np.unravel_index(q, m.shape)
                 out.append((float(math.exp(flat[q])), i, int(j), int(k)))
-    return sorted(out)[:keep], count, (Rsh, Rsv, Rhv)
+    return sorted(out)[:None if per_member else keep], count, (Rsh, Rsv, Rhv)
 
 
 def _map(fn, args, workers):
@@ -534,10 +547,10 @@ def similar_above_joint(bogie, n=512, seed=11, log=None):
                                 "hard-very_hard": float(math.exp(Rhv.min()))}}
 
 
-def _joint_member(name, z, contrast):
-    """One pool member of :func:`joint_fig8_search`: its direct Fig. 8 curve and whether it
-    meets the statements of its own track (``None`` where the static stiffness or the exact
-    pinned-pinned ``k3`` cannot be met)."""
+def _joint_member(name, z, contrast, voigt=True):
+    """One pool member of :func:`joint_fig8_search`: its direct Fig. 8 curve (with the axle's
+    Voigt damping unless ``voigt`` is false) and whether it meets the statements of its own
+    track (``None`` where the static stiffness or the exact pinned-pinned ``k3`` cannot be met)."""
     base = presets.track(name + "_reference")
     q = ip.exact_pinned_pinned(base.nominal_static_stiffness, ip.unpack_parameters(z, name))
     tr = None if q is None else ip.track_from_vector(base, q, contrast=contrast)
@@ -545,7 +558,7 @@ def _joint_member(name, z, contrast):
         return None
     bogie = presets.bogie("25ANa")
     f = ip.FIG8_FREQS
-    y = ip.fig8_curves(bogie, {name: tr}, f)[name]
+    y = ip.fig8_curves(bogie, {name: tr}, f, voigt=voigt)[name]
     ok = ip.peak_height_above(f, y) <= 0.5 and ip.pinned_pinned_in_range(tr)
     if ok and name == "soft":
         ok = ip.main_peaks_penalty("soft", f, y) == 0.0
@@ -566,19 +579,37 @@ def _modal_curve(name, z, contrast):
     return np.abs(bt.System(presets.bogie("25ANa"), tr, v0=ip.FIG8_V0).frf(ip.FIG8_FREQS).receptance["wheel"])
 
 
-def joint_fig8_search(n=512, rounds=(0.12, 0.06, 0.05, 0.04, 0.03, 0.03), per=24, parents=16, keep=40,
-                      margin=1.1, seed=17, workers=2, modal_ranking=False, log=None):
+def _soft_order_member(z, contrast):
+    """The 0.6 s Fig. 9 simulation of one soft pool member: ``(q1, q2, held)``, ``held`` where
+    the run succeeds, ws1's Q amplitude / static is in the paper's band and the strongest line
+    of Q is v0/l_s (within 2 Hz)."""
+    tr = sampled_track(presets.track("soft_reference"), "soft", z, contrast=contrast)
+    s = ip.simulation_checks(presets.bogie("25ANa"), {"soft": tr}, names=["soft"])["soft"]
+    q1, q2 = (float(q) for q in s["Q_ratio"])
+    lo, hi = ip.Q_BANDS["soft"][0]
+    line = max(abs(x - s["sleeper_hz"]) for x in s["Q_dominant_hz"])
+    return q1, q2, bool(s["success"] and lo <= q1 <= hi and line < 2.0)
+
+
+#: Half-widths (log) of the growth rounds of :func:`joint_fig8_search`.
+JOINT_ROUNDS = (0.12, 0.06, 0.05, 0.04, 0.03, 0.03, 0.03, 0.02, 0.02, 0.02)
+
+
+def joint_fig8_search(n=512, rounds=JOINT_ROUNDS, per=24,
+                      parents=16, keep=40, margin=1.1, seed=17, workers=2, voigt=True, order_sims=16, start=None,
+                      log=None):
     """Evidence search over the three tracks together: the Fig. 8 statement above 155 Hz with
     every statement the shipped set meets held.
 
-    The bogie is the shipped 25ANa.  Pools of tracks of each kind: the shipped one, ``n``
-    scrambled Sobol points over the documented ranges and ``n`` in a box of +/- 0.5 (log)
-    around the shipped parameters (docs/identification-paper.json),
+    The bogie is the shipped 25ANa.  Pools of tracks of each kind: the start one (``start``,
+    ``{name: parameters with the contrast}``, default the shipped set of
+    docs/identification-paper.json), ``n`` scrambled Sobol points over the documented ranges
+    and ``n`` in a box of +/- 0.5 (log) around it,
     then, for each entry of ``rounds``, ``per`` uniform perturbations of that half-width (log)
     around each member of the best triples (up to ``parents`` per kind).  A member counts where
     the static stiffness and the exact pinned-pinned ``k3`` are met, no peak above 250 Hz exceeds
     half its largest value, both positions keep their pinned-pinned frequency in 900-1200 Hz at
-    the shipped contrast of its kind, the sleeper line of the linear Q estimate is at least
+    the start contrast of its kind, the sleeper line of the linear Q estimate is at least
     1.25 times the unbalance line and, soft, its two largest peaks in 20-100 Hz are 48 +/- 3 and
     97 +/- 5 Hz and its Q estimate in 0.10-0.18, very hard, its Q estimates in 0.19-0.31 /
     0.15-0.25, hard, the Sec. 4.1 counts hold (:func:`bogietrack.studies.mode_count_penalty`).
@@ -588,32 +619,38 @@ def joint_fig8_search(n=512, rounds=(0.12, 0.06, 0.05, 0.04, 0.03, 0.03), per=24
     shipped tables), and the best of those that meets the held statements there is checked
     against Sec. 4.1 (:func:`bogietrack.studies.modes_checks`) and simulated as Figs. 9-10
     (:func:`bogietrack.studies.simulation_checks`).  Deterministic for a given
-    ``seed`` (``workers`` processes evaluate the members; 1: in this process).  With
-    ``modal_ranking`` the ``keep`` best triples of every round are measured on the modal FRF
-    and the parents of the next round are taken in that order (the triples that meet the held
-    statements there first, then by their ratio), so that the search follows the modal FRF,
-    whose band means above 155 Hz the direct one misses by the axle's Voigt damping.
+    ``seed`` (``workers`` processes evaluate the members; 1: in this process).  The direct FRF
+    carries the axle's Voigt damping (equal to the modal FRF within 4e-5 in the band means
+    above 155 Hz); ``voigt=False`` ranks on the undamped direct FRF instead, whose band means
+    there differ from the modal ones by up to 27 % (the search of the previous evidence).
+    With ``order_sims`` > 0 the soft members, in the order of the best triple each one
+    forms, are simulated as Fig. 9 (up to ``order_sims`` of them); the reported triple is
+    then the best one whose soft member gives ws1 >= ws2 with ws1's Q in its band and the
+    sleeper line the strongest, if any such triple holds on the modal FRF.
 
     Returns
     -------
     dict
-        ``rounds``: per round the counted members and the best direct ratio; ``best``: the
-        triple (parameters with the contrast), its modal Fig. 8 checks, its Sec. 4.1 checks
-        and its simulations, or ``None``.
+        ``rounds``: per round the counted members and the best direct ratio;
+        ``modal_checked``: the members measured on the modal FRF; ``soft_order``: the
+        simulated soft members (``None`` without ``order_sims``); ``best``: the triple
+        (parameters with the contrast), its modal Fig. 8 checks, its Sec. 4.1 checks and its
+        simulations, or ``None``.
     """
     from scipy.stats import qmc
 
     bogie = presets.bogie("25ANa")
     f = ip.FIG8_FREQS
     sel = (f >= 20.0) & (f <= 300.0)
-    shipped = json.loads((ROOT / "docs" / "identification-paper.json").read_text())["params"]
+    shipped = start if start is not None else json.loads(
+        (ROOT / "docs" / "identification-paper.json").read_text())["params"]
     contrast = {nm: shipped[nm]["contrast"] for nm in NAMES}
     pools = {nm: {"Z": [], "L": [], "H": [], "ok": []} for nm in NAMES}
     report = []
 
     def add(jobs):
-        out = _map(_joint_member, ([j[0] for j in jobs], [j[1] for j in jobs], [contrast[j[0]] for j in jobs]),
-                   workers)
+        out = _map(_joint_member, ([j[0] for j in jobs], [j[1] for j in jobs], [contrast[j[0]] for j in jobs],
+                                   [voigt] * len(jobs)), workers)
         for (nm, z), r in zip(jobs, out):
             if r is not None:
                 pools[nm]["Z"].append(np.asarray(z))
@@ -621,15 +658,16 @@ def joint_fig8_search(n=512, rounds=(0.12, 0.06, 0.05, 0.04, 0.03, 0.03), per=24
                 pools[nm]["H"].append(r[0][sel].max())
                 pools[nm]["ok"].append(r[1])
 
-    def triples():
+    def triples(per_member=False):
         I = {nm: np.nonzero(pools[nm]["ok"])[0] for nm in NAMES}
         if any(len(I[nm]) == 0 for nm in NAMES):
             return []
         L = {nm: np.array(pools[nm]["L"])[I[nm]] for nm in NAMES}
         H = {nm: np.array(pools[nm]["H"])[I[nm]] for nm in NAMES}
         hv = H["hard"][:, None] > margin * H["very_hard"][None, :]
-        found, _, _ = best_triples(L["soft"], L["hard"], L["very_hard"], keep=keep,
-                                    allowed=lambda i: hv & (H["very_hard"][None, :] > margin * H["soft"][i]))
+        found, _, _ = best_triples(L["soft"], L["hard"], L["very_hard"], keep=1 if per_member else keep,
+                                    allowed=lambda i: hv & (H["very_hard"][None, :] > margin * H["soft"][i]),
+                                    per_member=per_member)
         return [(r, int(I["soft"][i]), int(I["hard"][j]), int(I["very_hard"][k])) for r, i, j, k in found]
 
     for k, nm in enumerate(NAMES):
@@ -643,7 +681,7 @@ def joint_fig8_search(n=512, rounds=(0.12, 0.06, 0.05, 0.04, 0.03, 0.03), per=24
                    "best_direct_ratio": best[0][0] if best else None})
     if log is not None:
         log(f"round 0: {report[-1]}")
-    modal, checked = {}, []
+    modal = {}
 
     def modal_checks(cands):
         """``(held, ratio, checks, triple)`` of the candidates on the modal FRF, best first."""
@@ -661,14 +699,9 @@ def joint_fig8_search(n=512, rounds=(0.12, 0.06, 0.05, 0.04, 0.03, 0.03), per=24
     for r, spread in enumerate(rounds, start=1):
         rng = np.random.default_rng([seed, r])
         jobs = []
-        if modal_ranking:
-            checked.extend(best)
-            order = [x[3] for x in modal_checks(best)]
-        else:
-            order = best
         for k, nm in enumerate(NAMES):
             bd = np.array(ip.parameter_bounds(nm))
-            members = list(dict.fromkeys(t[1 + k] for t in order))[:parents]
+            members = list(dict.fromkeys(t[1 + k] for t in best))[:parents]
             for i in members:
                 for _ in range(per):
                     z = pools[nm]["Z"][i] + spread * rng.uniform(-1.0, 1.0, len(ip.PARAMS))
@@ -680,10 +713,24 @@ def joint_fig8_search(n=512, rounds=(0.12, 0.06, 0.05, 0.04, 0.03, 0.03), per=24
                        "best_direct_ratio": best[0][0] if best else None})
         if log is not None:
             log(f"round {r}: {report[-1]}")
-    found = None
-    # with the modal ranking, every triple measured on the modal FRF in the rounds is a candidate
-    cands = list({t[1:]: t for t in checked + best}.values())
-    ranked = modal_checks(cands)                  # held first, then by the modal ratio
+    found, order = None, None
+    ranked = modal_checks(best)                   # held first, then by the modal ratio
+    if order_sims:
+        # the soft members in the order of their best triple; simulate Fig. 9 until one has
+        # ws1 >= ws2 with its Q band and whose triple holds on the modal FRF
+        cands = triples(per_member=True)[:order_sims]
+        sims = _map(_soft_order_member, ([pools["soft"]["Z"][t[1]] for t in cands],
+                                         [contrast["soft"]] * len(cands)), workers)
+        order = {"simulated": [{"direct_ratio": t[0], "Q_ratio": [q1, q2], "held": ok}
+                               for t, (q1, q2, ok) in zip(cands, sims)]}
+        met = [t for t, (q1, q2, ok) in zip(cands, sims) if ok and q1 >= q2]
+        ranked_met = [x for x in modal_checks(met) if not x[0]]
+        order["found"] = bool(ranked_met)
+        if ranked_met:
+            ranked = ranked_met
+        if log is not None:
+            log(f"soft order: {len(met)} of {len(cands)} simulated soft members meet ws1 >= ws2, "
+                f"{len(ranked_met)} of their triples hold on the modal FRF")
     if ranked and not ranked[0][0]:
         _, _, c, (ratio, i, j, k) = ranked[0]
         found = {"direct_ratio": ratio, "fig8_modal": c,
@@ -696,7 +743,7 @@ def joint_fig8_search(n=512, rounds=(0.12, 0.06, 0.05, 0.04, 0.03, 0.03), per=24
         found["simulation"] = ip.simulation_checks(bogie, tracks)
         for nm in NAMES:
             found["params"][nm]["contrast"] = contrast[nm]
-    return {"rounds": report, "modal_checked": len(cands), "best": found}
+    return {"rounds": report, "modal_checked": len(modal), "soft_order": order, "best": found}
 
 
 def _yn(ok):
@@ -774,8 +821,12 @@ def main(argv=None):
                     help="search the soft track's ranges for ws1 >= ws2 in Fig. 9 with its Fig. 8 peaks")
     ap.add_argument("--evidence-joint", action="store_true",
                     help="the three tracks together above 155 Hz with the met statements held (about 12 minutes)")
-    ap.add_argument("--modal-ranking", action="store_true",
-                    help="with --evidence-joint: rank each round's best triples on the modal FRF (slower)")
+    ap.add_argument("--undamped-direct", action="store_true",
+                    help="with --evidence-joint: rank on the direct FRF without the axle's Voigt damping")
+    ap.add_argument("--joint-rounds", type=int, metavar="N",
+                    help="with --evidence-joint: only the first N growth rounds (default all ten)")
+    ap.add_argument("--order-sims", type=int, metavar="N", default=16,
+                    help="with --evidence-joint: soft members simulated for ws1 >= ws2 (default 16; 0: none)")
     ap.add_argument("--evidence-above-155-joint", metavar="N", type=int, nargs="?", const=512,
                     help="the three tracks together: N samples of each kind (default 512), every triple")
     a = ap.parse_args(argv)
@@ -784,7 +835,9 @@ def main(argv=None):
         print(json.dumps(r, indent=1))
         return 0
     if a.evidence_joint:
-        r = joint_fig8_search(modal_ranking=a.modal_ranking, log=lambda m: print(m, flush=True))
+        kw = {} if a.joint_rounds is None else {"rounds": JOINT_ROUNDS[:a.joint_rounds]}
+        r = joint_fig8_search(voigt=not a.undamped_direct, order_sims=a.order_sims,
+                              log=lambda m: print(m, flush=True), **kw)
         b = r["best"]
         if b is None:
             print("no triple meets the held statements on the modal FRF")

@@ -150,7 +150,7 @@ def test_q_estimate_matches_simulation():
 
 
 _UNMET = "not reached by the shipped set; bounds and searches in docs/model.md (issue 10)"
-FIG8_MET = {"ok_soft_peaks", "ok_soft_two_main_peaks", "ok_heights", "ok_no_peak_above_250"}
+FIG8_MET = {"ok_soft_peaks", "ok_soft_two_main_peaks", "ok_heights", "ok_similar_above", "ok_no_peak_above_250"}
 FIG8_ALL = ("ok_soft_peaks", "ok_soft_two_main_peaks", "ok_hard_main", "ok_hard_local", "ok_very_hard_main", "ok_heights",
             "ok_soft_above", "ok_hard_above", "ok_similar_above", "ok_no_peak_above_250")
 
@@ -203,7 +203,7 @@ def _script():
 
 @pytest.mark.slow
 def test_identification_reproduces_presets(tmp_path):
-    """``python scripts/identify_paper.py`` regenerates the shipped presets (about 30 minutes)."""
+    """``python scripts/identify_paper.py`` regenerates the shipped presets (stages 1-6, about an hour)."""
     import dataclasses
 
     mod = _script()
@@ -342,13 +342,15 @@ def test_best_triples_against_every_triple():
     assert count == sum(t[0] <= 1.8 for t in brute)
 
 
-@pytest.mark.parametrize("modal_ranking", [False, True])
-def test_joint_search_best_triple_meets_what_it_reports(modal_ranking):
-    """``--evidence-joint`` (and ``--modal-ranking``) at a small effort: the triple it reports meets
-    the held statements on the modal FRF, lies inside the documented ranges, and its direct-FRF
-    ratio is that of its three tracks measured again."""
+@pytest.mark.parametrize("voigt", [True, False])
+def test_joint_search_best_triple_meets_what_it_reports(voigt):
+    """``--evidence-joint`` (and ``--undamped-direct``) at a small effort: the triple it reports
+    meets the held statements on the modal FRF, lies inside the documented ranges, and its
+    direct-FRF ratio is that of its three tracks measured again (with the Voigt damping, equal to
+    the modal ratio within 1e-3)."""
     mod = _script()
-    r = mod.joint_fig8_search(n=16, rounds=(0.1,), per=3, keep=5, workers=1, modal_ranking=modal_ranking)
+    r = mod.joint_fig8_search(n=16, rounds=(0.1,), per=3, keep=5, workers=1, voigt=voigt,
+                              order_sims=2 if voigt else 0)
     assert [x["round"] for x in r["rounds"]] == [0, 1]
     b = r["best"]
     assert b is not None
@@ -363,12 +365,25 @@ def test_joint_search_best_triple_meets_what_it_reports(modal_ranking):
                                   contrast=p["contrast"])
         assert ip.pinned_pinned_in_range(tr[n]), n
     f = ip.FIG8_FREQS
-    direct = ip.fig8_checks(f, ip.fig8_curves(BOGIE, tr, f))
+    direct = ip.fig8_checks(f, ip.fig8_curves(BOGIE, tr, f, voigt=voigt))
     assert direct["band_ratio_max_above_155"] == pytest.approx(b["direct_ratio"], rel=1e-9)
+    if voigt:
+        assert c["band_ratio_max_above_155"] == pytest.approx(b["direct_ratio"], rel=1e-3)
     assert b["modes_hard"]["n_bending_0_250"] == 25  # the Wittrick-Williams count of the filter, by root search
     assert set(b["simulation"]) == set(NAMES) and all(v["success"] for v in b["simulation"].values())
     modal = np.abs(bt.System(BOGIE, tr["soft"], v0=ip.FIG8_V0).frf(f).receptance["wheel"])
     assert ip.soft_main_peaks(f, modal) == pytest.approx(c["soft"]["main_two_hz"], rel=1e-9)
+    order = r["soft_order"]
+    if not voigt:
+        assert order is None
+        return
+    # the order pass: its simulations are those of the members it names, and a triple reported
+    # as meeting the order has ws1 >= ws2 in its own simulation
+    assert 1 <= len(order["simulated"]) <= 2
+    q1, q2 = b["simulation"]["soft"]["Q_ratio"]
+    if order["found"]:
+        assert q1 >= q2
+        assert any(s["Q_ratio"] == pytest.approx([q1, q2], rel=1e-9) for s in order["simulated"])
 
 
 def test_build_tracks_refuses_an_unreachable_pinned_pinned_frequency():
@@ -420,3 +435,23 @@ def test_q_penalty_sleeper_margin():
     # ws2 above ws1 on the soft track, and outside the band
     assert ip.q_penalty("soft", [0.13, 0.14], s, u) == pytest.approx(0.01 / 0.01)
     assert ip.q_penalty("soft", [0.20, 0.13], s, u) == pytest.approx(0.02 / 0.02)
+
+
+def test_simulation_tables_script_agrees_with_the_report():
+    """``scripts/simulation_tables.py`` (the whole-model tables of docs/simulation.md) measures
+    the same Q amplitudes as the identification report's simulations (right wheels), and refuses
+    an unknown case."""
+    import importlib.util
+    import json
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    spec = importlib.util.spec_from_file_location("simulation_tables_script", root / "scripts" / "simulation_tables.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    rep = json.loads((root / "docs" / "identification-paper.json").read_text())["simulation"]["soft"]
+    m = mod.measure("soft-58.2")
+    assert m["success"]
+    assert [m["Q_amplitude_over_static"][i] for i in (1, 3)] == pytest.approx(rep["Q_ratio"], abs=6e-4)
+    assert m["slip_max"][0] >= m["slip_mean"][0] > 0.0
+    assert mod.main(["nowhere"]) == 2
