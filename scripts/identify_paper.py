@@ -10,6 +10,7 @@ Run:  python scripts/identify_paper.py            (search, then write the preset
       python scripts/identify_paper.py --evidence-joint --undamped-direct --joint-rounds 6 --order-sims 0
                                          (the earlier search: ranked without the Voigt term, six rounds)
       python scripts/identify_paper.py --evidence-soft-order  (soft ws1 >= ws2 of Fig. 9, ~10 min)
+      python scripts/identify_paper.py --evidence-soft-order-mechanism  (what decides it, ~1 min)
 
 The search is deterministic (fixed seeds) and takes about 30 minutes of one core for stages
 1-5 and 20 minutes of two processes for stage 6: stage 1 is a block-coordinate differential evolution of the mean vertical cushions
@@ -438,6 +439,49 @@ def soft_wheelset_order(bogie, maxiter=20, popsize=8, seed=7, log=None):
             "feasible": len(fe), "feasible_cost_range": [float(min(fe)), float(max(fe))] if fe else None}
 
 
+def soft_order_mechanism(variants=("whole", "vertical", "k_ct x 0.3", "k_ct x 3")):
+    """Evidence: what decides ws1 >= ws2 on the soft track (Fig. 9, 58.2 m/s).
+
+    Runs the 0.6 s simulation of the shipped soft track as the whole model (``whole``), with
+    the lateral subsystem off (``vertical``) and, whole, with the rail's torsional coupling
+    ``k_ct`` of the two cushions scaled (``k_ct x 0.3``, ``k_ct x 3``), and reports for the
+    right wheels of both wheelsets the line of Q at v0/l_s (least squares on 0.3-0.6 s) and
+    the Q amplitude / static (half peak-to-peak over the mean), beside the harmonic balance
+    of the vertical model (:meth:`bogietrack.studies.DirectFRF.sleeper_harmonics`).
+
+    Returns
+    -------
+    dict
+        ``{variant: {"sleeper_line": [ws1, ws2], "Q_ratio": [ws1, ws2]}}`` and
+        ``"harmonic_balance"``: the vertical model's line at v0/l_s.
+    """
+    import dataclasses
+
+    from bogietrack.analysis import ModalModel, Simulation
+
+    bogie, tr = presets.bogie("25ANa"), presets.track("soft")
+    v0 = ip.SIM_CASES["soft"]["v0"]
+    fs = v0 / tr.sleeper_spacing
+    out = {"harmonic_balance": ip.DirectFRF(bogie, tr, v0, voigt=True).sleeper_harmonics(2)[1, [1, 3]].tolist()}
+    for name in variants:
+        if name == "vertical":
+            res = Simulation(ModalModel(bogie, tr, v0=v0, lateral=False, basis_f_max=2000.0), lateral=False).run(0.6)
+        else:
+            t = tr
+            if name.startswith("k_ct x "):
+                t = dataclasses.replace(tr, coupling=dataclasses.replace(
+                    tr.coupling, k_ct=tr.coupling.k_ct * float(name.split()[-1])))
+            elif name != "whole":
+                raise bt.ParameterError("variant", name, "'whole', 'vertical' or 'k_ct x <factor>'")
+            res = bt.System(bogie, t, v0=v0).simulate(0.6)
+        w = res.window(0.3)
+        Q = res.Q[[1, 3]][:, w]
+        out[name] = {"success": bool(res.success),
+                     "sleeper_line": (res.line_amplitudes("Q", [fs], t_from=0.3)[[1, 3], 0] / Q.mean(axis=1)).tolist(),
+                     "Q_ratio": (0.5 * (Q.max(axis=1) - Q.min(axis=1)) / Q.mean(axis=1)).tolist()}
+    return out
+
+
 def best_triples(S, H, V, keep=1, allowed=None, within=None, per_member=False):
     """The ``keep`` triples (soft, hard, very hard) of the smallest largest band ratio.
 
@@ -819,6 +863,8 @@ def main(argv=None):
                     help="search one track's ranges for the three curves alike above 155 Hz (others fixed)")
     ap.add_argument("--evidence-soft-order", action="store_true",
                     help="search the soft track's ranges for ws1 >= ws2 in Fig. 9 with its Fig. 8 peaks")
+    ap.add_argument("--evidence-soft-order-mechanism", action="store_true",
+                    help="what decides soft ws1 >= ws2: the whole model, the vertical one, k_ct scaled (about 1 minute)")
     ap.add_argument("--evidence-joint", action="store_true",
                     help="the three tracks together above 155 Hz with the met statements held (about 12 minutes)")
     ap.add_argument("--undamped-direct", action="store_true",
@@ -830,6 +876,9 @@ def main(argv=None):
     ap.add_argument("--evidence-above-155-joint", metavar="N", type=int, nargs="?", const=512,
                     help="the three tracks together: N samples of each kind (default 512), every triple")
     a = ap.parse_args(argv)
+    if a.evidence_soft_order_mechanism:
+        print(json.dumps(soft_order_mechanism(), indent=1))
+        return 0
     if a.evidence_soft_order:
         r = soft_wheelset_order(presets.bogie("25ANa"), log=lambda m: print(m, flush=True))
         print(json.dumps(r, indent=1))

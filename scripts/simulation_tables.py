@@ -1,6 +1,6 @@
 """Measure the whole-model simulation tables of docs/simulation.md on the shipped presets.
 
-Run:  python scripts/simulation_tables.py            (the six cases, about 10 minutes)
+Run:  python scripts/simulation_tables.py            (the six cases, about 15 seconds)
       python scripts/simulation_tables.py hard-75.6  (one case)
 
 Each case is ``bt.System(bogie, track, v0).simulate(0.6, curve_radius=R, cant=c)`` with the

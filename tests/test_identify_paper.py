@@ -455,3 +455,43 @@ def test_simulation_tables_script_agrees_with_the_report():
     assert [m["Q_amplitude_over_static"][i] for i in (1, 3)] == pytest.approx(rep["Q_ratio"], abs=6e-4)
     assert m["slip_max"][0] >= m["slip_mean"][0] > 0.0
     assert mod.main(["nowhere"]) == 2
+
+
+@pytest.mark.parametrize("name", ["soft", "hard"])
+def test_sleeper_harmonics_equal_the_vertical_simulation(name):
+    """Two independent solutions of the parametrically excited track: the harmonic balance of
+    DirectFRF.sleeper_harmonics (exact dynamic stiffness, frequency domain) and the time
+    integration of the modal equations (vertical model, linearised Hertz spring and creep, no
+    unbalance) give the same lines of Q at v0/l_s, 2 v0/l_s, 3 v0/l_s on both wheelsets; the
+    first-harmonic estimate on the mean track (sleeper_line) misses the first line by > 2 %
+    (the mean of (2.2) is 5/8, not 1/2)."""
+    from bogietrack.analysis import ModalModel, Simulation
+
+    tr, v0 = bt.presets.track(name), ip.SIM_CASES[name]["v0"]
+    h = ip.DirectFRF(BOGIE, tr, v0, voigt=True).sleeper_harmonics(3)
+    sim = Simulation(ModalModel(BOGIE, tr, v0=v0, lateral=False, basis_f_max=2000.0), lateral=False,
+                     unbalance=False, hertz="linear", creep="linear")
+    res = sim.run(0.6)
+    assert res.success
+    fs = v0 / tr.sleeper_spacing
+    lines = res.line_amplitudes("Q", [fs, 2 * fs, 3 * fs], t_from=0.3) / BOGIE.static_wheel_load
+    np.testing.assert_allclose(h[1:3].T, lines[:, :2], rtol=2e-3)
+    np.testing.assert_allclose(h[3], lines[:, 2], rtol=0.05, atol=2e-5)
+    lin = ip.DirectFRF(BOGIE, tr, v0).sleeper_line()
+    assert np.all(np.abs(lin / h[1] - 1.0) > 0.02)
+    with pytest.raises(bt.ParameterError, match="harmonics"):
+        ip.DirectFRF(BOGIE, tr, v0).sleeper_harmonics(0)
+
+
+def test_soft_order_mechanism_evidence():
+    """``--evidence-soft-order-mechanism``: the vertical model's simulated sleeper line agrees with
+    its harmonic balance (Hertz and creep nonlinear here, so within 1 %) and has ws1 above ws2,
+    as the harmonic balance (the whole model's order is the one of docs/simulation.md)."""
+    mod = _script()
+    r = mod.soft_order_mechanism(variants=("vertical", "whole"))
+    hb, v, w = r["harmonic_balance"], r["vertical"], r["whole"]
+    assert v["success"] and w["success"]
+    np.testing.assert_allclose(v["sleeper_line"], hb, rtol=0.01)
+    assert hb[0] > hb[1] and v["sleeper_line"][0] > v["sleeper_line"][1]
+    with pytest.raises(bt.ParameterError, match="variant"):
+        mod.soft_order_mechanism(variants=("sideways",))

@@ -135,14 +135,21 @@ class DirectFRF:
                 C += c11 * np.outer(e, e)
         self.C = C
 
-    def _solve(self, omega, force):
+    def _dynamic(self, omega):
+        """Dynamic stiffness of the whole system at ``omega`` (rad/s; negative: the conjugate)."""
         nb, nt = self.nb, self.nt
         D = 1j * omega * self.C.astype(complex)
         D[:nb, :nb] += self.asm.dynamic_stiffness(omega)
+        if omega == 0.0:  # torsion at rest: the free rotation, decoupled from the track at DC
+            D[nb:, nb:] += np.eye(2 * nt)
+            return D
         Dt = self.tas.dynamic_stiffness(omega)
         D[nb:nb + nt, nb:nb + nt] += Dt
         D[nb + nt:, nb + nt:] += Dt
-        return np.linalg.solve(D, force)
+        return D
+
+    def _solve(self, omega, force):
+        return np.linalg.solve(self._dynamic(omega), force)
 
     def _q_of(self, x):
         """Contact force phasors k_C (u - z_3) of the four wheels (ws1 left, ws1 right, ws2 ...)."""
@@ -190,6 +197,78 @@ class DirectFRF:
             for k, nme in enumerate(names):
                 F[self.asm.dof_index(f"track/{nme}")] += fl[k]
         return np.abs(self._q_of(self._solve(omega, F))) / Q0
+
+    def sleeper_harmonics(self, harmonics=2):
+        """Steady periodic contact forces of the sleeper passing by harmonic balance.
+
+        The vertical track of the simulation, ``p(t) = p_b + lambda_l(t) (p_s - p_b)`` of
+        (2.2) in every mass, damper and spring of cushion ``l``, acts on the static wheel
+        loads *and* on the response: with ``z = z_s + sum_k Z_k e^{j k w t}`` (``w`` =
+        ``2 pi v0 / l_s``, ``|k| <= harmonics``) the balance of each harmonic couples
+        ``Z_k`` to ``Z_{k-m}`` through the Fourier coefficients ``c_m`` of
+        ``lambda_l - 1/2`` (taken from :func:`bogietrack.track.passing_weight`: ``c_0 = 1/8``,
+        the mean of (2.2) is 5/8, not the 1/2 of the mean track; ``c_{+-1} = 1/4``,
+        ``c_{+-2} = -1/16``).  Linearised Hertz spring and creep, no unbalance, no lateral
+        subsystem: it equals the vertical simulation with linear contact
+        (``tests/test_identify_paper.py``), where :meth:`sleeper_line`, the first
+        harmonic on the mean track alone, is off by about 6 %.
+
+        Parameters
+        ----------
+        harmonics : int
+            Highest harmonic of ``v0/l_s`` kept (1-6).
+
+        Returns
+        -------
+        ndarray (harmonics + 1, 4)
+            Per harmonic ``k`` the amplitude of the line of ``Q_w / Q_0`` (``k = 0``: the
+            change of the mean), wheels ws1 left, ws1 right, ws2 left, ws2 right.
+        """
+        from ..track import DOF_NAMES, passing_weight, sleeper_phase_shift
+        if isinstance(harmonics, bool) or not isinstance(harmonics, (int, np.integer)) or not 1 <= harmonics <= 6:
+            raise ParameterError("harmonics", harmonics, "an integer in 1..6")
+        H = int(harmonics)
+        tr, bogie = self.track, self.bogie
+        tm = TrackModel(tr, half_wheelbase=bogie.frame.half_wheelbase, v0=self.v0)
+        iv = tm.vertical_indices()
+        ix = np.ix_(iv, iv)
+        A0, A1, A2 = tm.assemble(0.0, 0.0), tm.assemble(1.0, 0.0), tm.assemble(0.0, 1.0)
+        names = [DOF_NAMES[i] for i in iv]
+        gi = np.array([self.asm.dof_index(f"track/{n}") for n in names])
+        Q0 = float(bogie.static_wheel_load)
+        f0 = np.zeros(len(iv))
+        for w in RAIL_UNDER.values():
+            f0[names.index(w.split("/")[1])] += Q0
+        zs = np.linalg.solve(tm.mean_matrices()[2][ix], f0)
+        w0 = 2 * math.pi * self.v0 / tr.sleeper_spacing
+        dts = sleeper_phase_shift(bogie.frame.half_wheelbase, tr.sleeper_spacing, self.v0)
+        x = np.arange(64) / 64.0
+        cm = np.fft.fft(passing_weight(x, 1.0, 1.0) - 0.5) / 64.0   # c_m e^{j m 2 pi x}
+        coef = {m: cm[m % 64] for m in range(-2 * H, 2 * H + 1) if abs(cm[m % 64]) > 1e-12}
+        dA = [[(A[i] - A0[i])[ix] for i in range(3)] for A in (A1, A2)]
+        ks = list(range(-H, H + 1))
+        N, n = self.N, len(ks)
+        S = np.zeros((n * N, n * N), complex)
+        F = np.zeros(n * N, complex)
+        for a, k in enumerate(ks):
+            S[a * N:(a + 1) * N, a * N:(a + 1) * N] = self._dynamic(k * w0)
+            for m, c in coef.items():
+                b = a - m
+                if 0 <= b < n:
+                    om = ks[b] * w0
+                    for l, (dM, dD, dK) in enumerate(dA):
+                        S[np.ix_(a * N + gi, b * N + gi)] += (c * np.exp(-1j * m * w0 * dts[l])
+                                                              * (dK + 1j * om * dD - om * om * dM))
+            if k in coef:
+                for l, (_, _, dK) in enumerate(dA):
+                    F[a * N + gi] -= coef[k] * np.exp(-1j * k * w0 * dts[l]) * (dK @ zs)
+        Z = np.linalg.solve(S, F)
+        out = np.empty((H + 1, 4))
+        for k in range(H + 1):
+            a = ks.index(k)
+            q = np.abs(self._q_of(Z[a * N:(a + 1) * N])) / Q0
+            out[k] = q if k == 0 else 2.0 * q
+        return out
 
     def unbalance_line(self):
         """Linear contact-force line at ``Omega`` from the static unbalances, ``|Q_w| / Q_0``.
