@@ -439,12 +439,14 @@ def soft_wheelset_order(bogie, maxiter=20, popsize=8, seed=7, log=None):
             "feasible": len(fe), "feasible_cost_range": [float(min(fe)), float(max(fe))] if fe else None}
 
 
-def soft_order_mechanism(variants=("whole", "vertical", "k_ct x 0.3", "k_ct x 3")):
+def soft_order_mechanism(variants=("whole", "vertical", "k_ct x 0.3", "k_ct x 3", "primary ky x 5",
+                                   "secondary dy x 3")):
     """Evidence: what decides ws1 >= ws2 on the soft track (Fig. 9, 58.2 m/s).
 
     Runs the 0.6 s simulation of the shipped soft track as the whole model (``whole``), with
     the lateral subsystem off (``vertical``) and, whole, with the rail's torsional coupling
-    ``k_ct`` of the two cushions scaled (``k_ct x 0.3``, ``k_ct x 3``), and reports for the
+    ``k_ct`` of the two cushions scaled (``k_ct x 0.3``, ``k_ct x 3``) or the bogie's lateral
+    suspension changed (``primary ky x 5``, ``secondary dy x 3``, both [EST]), and reports for the
     right wheels of both wheelsets the line of Q at v0/l_s (least squares on 0.3-0.6 s) and
     the Q amplitude / static (half peak-to-peak over the mean), beside the harmonic balance
     of the vertical model (:meth:`bogietrack.studies.DirectFRF.sleeper_harmonics`).
@@ -467,13 +469,19 @@ def soft_order_mechanism(variants=("whole", "vertical", "k_ct x 0.3", "k_ct x 3"
         if name == "vertical":
             res = Simulation(ModalModel(bogie, tr, v0=v0, lateral=False, basis_f_max=2000.0), lateral=False).run(0.6)
         else:
-            t = tr
+            t, b = tr, bogie
             if name.startswith("k_ct x "):
                 t = dataclasses.replace(tr, coupling=dataclasses.replace(
                     tr.coupling, k_ct=tr.coupling.k_ct * float(name.split()[-1])))
+            elif name == "primary ky x 5":
+                b = dataclasses.replace(bogie, primary=dataclasses.replace(bogie.primary, ky=5 * bogie.primary.ky))
+            elif name == "secondary dy x 3":
+                b = dataclasses.replace(bogie, secondary=dataclasses.replace(bogie.secondary,
+                                                                              dy=3 * bogie.secondary.dy))
             elif name != "whole":
-                raise bt.ParameterError("variant", name, "'whole', 'vertical' or 'k_ct x <factor>'")
-            res = bt.System(bogie, t, v0=v0).simulate(0.6)
+                raise bt.ParameterError("variant", name, "'whole', 'vertical', 'k_ct x <factor>', "
+                                        "'primary ky x 5' or 'secondary dy x 3'")
+            res = bt.System(b, t, v0=v0).simulate(0.6)
         w = res.window(0.3)
         Q = res.Q[[1, 3]][:, w]
         out[name] = {"success": bool(res.success),
