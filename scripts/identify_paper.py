@@ -6,7 +6,7 @@ Run:  python scripts/identify_paper.py            (search, then write the preset
       python scripts/identify_paper.py --evidence-low-band  (0-20 Hz ordering, a few seconds)
       python scripts/identify_paper.py --evidence-above-155 hard   (about 10 minutes per track)
       python scripts/identify_paper.py --evidence-above-155-joint 1024  (the three together, ~15 min)
-      python scripts/identify_paper.py --evidence-joint       (stage 6 alone from the shipped json, ~20 min)
+      python scripts/identify_paper.py --evidence-joint       (stage 6 alone from its stored start, ~20 min)
       python scripts/identify_paper.py --evidence-joint --undamped-direct --joint-rounds 6 --order-sims 0
                                          (the earlier search: ranked without the Voigt term, six rounds)
       python scripts/identify_paper.py --evidence-soft-order  (soft ws1 >= ws2 of Fig. 9, ~10 min)
@@ -104,10 +104,12 @@ def run(log=None):
     # they meet held per track and per triple, the largest third-octave ratio above 155 Hz
     # minimised on the direct FRF with the axle's Voigt damping (equal to the modal one there),
     # the soft members simulated for ws1 >= ws2 of Fig. 9
-    r6 = joint_fig8_search(start=params, log=log)
+    start = {n: dict(p) for n, p in params.items()}
+    r6 = joint_fig8_search(start=start, log=log)
     if r6["best"] is not None:
         params = {n: dict(r6["best"]["params"][n], exact_pp=1.0) for n in NAMES}
-    h6 = {"rounds": r6["rounds"], "modal_checked": r6["modal_checked"], "soft_order": r6["soft_order"]}
+    h6 = {"start": start, "rounds": r6["rounds"], "modal_checked": r6["modal_checked"],
+          "soft_order": r6["soft_order"]}
     return params, {"stage1": h1, "stage2a": ha, "stage2b": hb, "stage3": hc, "stage4": hd,
                     "stage5": he, "stage6": h6}
 
@@ -654,8 +656,8 @@ def joint_fig8_search(n=512, rounds=JOINT_ROUNDS, per=24,
     every statement the shipped set meets held.
 
     The bogie is the shipped 25ANa.  Pools of tracks of each kind: the start one (``start``,
-    ``{name: parameters with the contrast}``, default the shipped set of
-    docs/identification-paper.json), ``n`` scrambled Sobol points over the documented ranges
+    ``{name: parameters with the contrast}``, default the set of stages 1-5 that stage 6 of
+    docs/identification-paper.json started from), ``n`` scrambled Sobol points over the documented ranges
     and ``n`` in a box of +/- 0.5 (log) around it,
     then, for each entry of ``rounds``, ``per`` uniform perturbations of that half-width (log)
     around each member of the best triples (up to ``parents`` per kind).  A member counts where
@@ -695,7 +697,7 @@ def joint_fig8_search(n=512, rounds=JOINT_ROUNDS, per=24,
     f = ip.FIG8_FREQS
     sel = (f >= 20.0) & (f <= 300.0)
     shipped = start if start is not None else json.loads(
-        (ROOT / "docs" / "identification-paper.json").read_text())["params"]
+        (ROOT / "docs" / "identification-paper.json").read_text())["history"]["stage6"]["start"]
     contrast = {nm: shipped[nm]["contrast"] for nm in NAMES}
     pools = {nm: {"Z": [], "L": [], "H": [], "ok": []} for nm in NAMES}
     report = []
