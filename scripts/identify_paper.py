@@ -10,7 +10,7 @@ Run:  python scripts/identify_paper.py            (search, then write the preset
       python scripts/identify_paper.py --evidence-joint --undamped-direct --joint-rounds 6 --order-sims 0
                                          (the earlier search: ranked without the Voigt term, six rounds)
       python scripts/identify_paper.py --evidence-soft-order  (soft ws1 >= ws2 of Fig. 9, ~10 min)
-      python scripts/identify_paper.py --evidence-soft-order-mechanism  (what decides it, ~1 min)
+      python scripts/identify_paper.py --evidence-soft-order-mechanism  (what decides it, ~10 s)
 
 The search is deterministic (fixed seeds) and takes about 30 minutes of one core for stages
 1-5 and 20 minutes of two processes for stage 6: stage 1 is a block-coordinate differential evolution of the mean vertical cushions
@@ -874,7 +874,7 @@ def main(argv=None):
     ap.add_argument("--evidence-soft-order", action="store_true",
                     help="search the soft track's ranges for ws1 >= ws2 in Fig. 9 with its Fig. 8 peaks")
     ap.add_argument("--evidence-soft-order-mechanism", action="store_true",
-                    help="what decides soft ws1 >= ws2: the whole model, the vertical one, k_ct scaled (about 1 minute)")
+                    help="what decides soft ws1 >= ws2: the whole model, the vertical one, k_ct scaled (about 10 seconds)")
     ap.add_argument("--evidence-joint", action="store_true",
                     help="the three tracks together above 155 Hz with the met statements held (about 12 minutes)")
     ap.add_argument("--undamped-direct", action="store_true",
