@@ -7,6 +7,8 @@ are ``xfail(strict=True)``: they fail loudly as soon as a change reaches them, s
 docs/model.md ("Track identified to the paper") is revised.
 """
 
+import sys
+
 import numpy as np
 import pytest
 
@@ -197,8 +199,11 @@ def _script():
     path = Path(__file__).resolve().parents[1] / "scripts" / "identify_paper.py"
     spec = importlib.util.spec_from_file_location("identify_paper_script", path)
     mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    # registered under its name, so that the worker processes of the joint search can
+    # unpickle its functions (stage 6 of run() evaluates the pools in two processes)
+    sys.modules.setdefault(spec.name, mod)
+    spec.loader.exec_module(sys.modules[spec.name])
+    return sys.modules[spec.name]
 
 
 @pytest.mark.slow
