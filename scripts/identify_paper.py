@@ -348,6 +348,18 @@ def similar_above_reachability(bogie, name, maxiter=25, popsize=8, seed=3, log=N
             "params": ip.unpack_parameters(res.x, name)}
 
 
+def _fig9_soft(bogie, tr):
+    """The 0.6 s Fig. 9 simulation of a soft track (58.2 m/s): its checks
+    (:func:`bogietrack.studies.simulation_checks`), ws1's and ws2's Q amplitude / static,
+    ws1's distance from the paper's band and whether the strongest line of Q is off v0/l_s
+    (by 2 Hz or more)."""
+    s = ip.simulation_checks(bogie, {"soft": tr}, names=["soft"])["soft"]
+    q1, q2 = (float(q) for q in s["Q_ratio"])
+    lo, hi = ip.Q_BANDS["soft"][0]
+    off = max(abs(x - s["sleeper_hz"]) for x in s["Q_dominant_hz"]) >= 2.0
+    return s, q1, q2, ip.band_distance(q1, lo, hi), off
+
+
 def soft_order_cost(bogie, z, held):
     """Cost of one point of :func:`soft_wheelset_order` and what it measured.
 
@@ -379,14 +391,11 @@ def soft_order_cost(bogie, z, held):
             + max(0.0, chk["max_rel_height_above_250"] - 0.5))
     if not (chk["ok_soft_two_main_peaks"] and chk["ok_heights"] and chk["ok_no_peak_above_250"]):
         return 100.0 + miss, None
-    s = ip.simulation_checks(bogie, {"soft": tr}, names=["soft"])["soft"]
-    q1, q2 = s["Q_ratio"]
-    lo, hi = ip.Q_BANDS["soft"][0]
-    line = max(abs(x - s["sleeper_hz"]) for x in s["Q_dominant_hz"])
+    s, q1, q2, miss, off = _fig9_soft(bogie, tr)
     if not s["success"]:
         c = 1e3
-    elif not lo <= q1 <= hi or line >= 2.0:
-        c = 10.0 + ip.band_distance(q1, lo, hi) / 0.01 + (line >= 2.0)
+    elif miss > 0.0 or off:
+        c = 10.0 + miss / 0.01 + off
     else:
         c = (q2 - q1) / q1
     keep = ("soft_two_main_peaks", "heights_hard_vh_soft", "soft_above_fraction", "hard_above_fraction",
@@ -484,11 +493,11 @@ def soft_order_mechanism(variants=("whole", "vertical", "k_ct x 0.3", "k_ct x 3"
                 raise bt.ParameterError("variant", name, "'whole', 'vertical', 'k_ct x <factor>', "
                                         "'primary ky x 5' or 'secondary dy x 3'")
             res = bt.System(b, t, v0=v0).simulate(0.6)
-        w = res.window(0.3)
-        Q = res.Q[[1, 3]][:, w]
+        q = res.summary(t_from=0.3)["Q"]
+        mean = q["mean"][[1, 3]]
         out[name] = {"success": bool(res.success),
-                     "sleeper_line": (res.line_amplitudes("Q", [fs], t_from=0.3)[[1, 3], 0] / Q.mean(axis=1)).tolist(),
-                     "Q_ratio": (0.5 * (Q.max(axis=1) - Q.min(axis=1)) / Q.mean(axis=1)).tolist()}
+                     "sleeper_line": (res.line_amplitudes("Q", [fs], t_from=0.3)[[1, 3], 0] / mean).tolist(),
+                     "Q_ratio": (q["amplitude"][[1, 3]] / mean).tolist()}
     return out
 
 
@@ -638,11 +647,8 @@ def _soft_order_member(z, contrast):
     the run succeeds, ws1's Q amplitude / static is in the paper's band and the strongest line
     of Q is v0/l_s (within 2 Hz)."""
     tr = sampled_track(presets.track("soft_reference"), "soft", z, contrast=contrast)
-    s = ip.simulation_checks(presets.bogie("25ANa"), {"soft": tr}, names=["soft"])["soft"]
-    q1, q2 = (float(q) for q in s["Q_ratio"])
-    lo, hi = ip.Q_BANDS["soft"][0]
-    line = max(abs(x - s["sleeper_hz"]) for x in s["Q_dominant_hz"])
-    return q1, q2, bool(s["success"] and lo <= q1 <= hi and line < 2.0)
+    s, q1, q2, miss, off = _fig9_soft(presets.bogie("25ANa"), tr)
+    return q1, q2, bool(s["success"] and miss == 0.0 and not off)
 
 
 #: Half-widths (log) of the growth rounds of :func:`joint_fig8_search`.
@@ -770,8 +776,8 @@ def joint_fig8_search(n=512, rounds=JOINT_ROUNDS, per=24,
     found, order = None, None
     ranked = modal_checks(best)                   # held first, then by the modal ratio
     if order_sims:
-        # the soft members in the order of their best triple; simulate Fig. 9 until one has
-        # ws1 >= ws2 with its Q band and whose triple holds on the modal FRF
+        # the soft members in the order of their best triple, each simulated as Fig. 9; the
+        # best triple among those with ws1 >= ws2 and their Q band that holds on the modal FRF
         cands = triples(per_member=True)[:order_sims]
         sims = _map(_soft_order_member, ([pools["soft"]["Z"][t[1]] for t in cands],
                                          [contrast["soft"]] * len(cands)), workers)

@@ -46,22 +46,21 @@ def measure(name):
     def r(a, n=4):
         return [round(float(x), n) for x in np.atleast_1d(a)]
 
-    Q = res.Q[:, m]
-    T = res.torque[:, m]
+    sm = res.summary(t_from=0.3)
+    q, tq = sm["Q"], sm["torque"]
     out = {"case": name, "success": bool(res.success), "message": res.message,
-           "slip_max": r(res.slip[:, m].max(axis=1)), "slip_mean": r(res.slip[:, m].mean(axis=1)),
+           "slip_max": r(sm["slip"]["max"]), "slip_mean": r(sm["slip"]["mean"]),
            "slip_parts_mean": {k: r(np.abs(getattr(res, k)[:, m]).mean(axis=1))
                                for k in ("slip_x", "slip_y", "slip_spin")},
            "slip_lines_1e-3 (Omega, 2 Omega, v0/l_s)": {
                k: r(1e3 * res.line_amplitudes(k, freqs, t_from=0.3).mean(axis=0), 1)
                for k in ("slip", "slip_translational")},
-           "Q_amplitude_over_static": r(0.5 * (Q.max(axis=1) - Q.min(axis=1)) / q0, 3),
-           "Q_mean_kN": r(Q.mean(axis=1) / 1e3, 1),
-           "Q_amplitude_kN": r(0.5 * (Q.max(axis=1) - Q.min(axis=1)) / 1e3, 2),
-           "torque_mean": r(T.mean(axis=1), 0), "torque_amplitude": r(0.5 * (T.max(axis=1) - T.min(axis=1)), 0),
-           "flange_fraction": r(res.flange[:, m].mean(axis=1), 3),
-           "flange_force_kN": r(res.F_flange[:, m].mean(axis=1) / 1e3, 1),
-           "dy_mm": r(1e3 * res.dy[:, m].mean(axis=1), 1)}
+           "Q_amplitude_over_static": r(q["amplitude"] / q0, 3),
+           "Q_mean_kN": r(q["mean"] / 1e3, 1), "Q_amplitude_kN": r(q["amplitude"] / 1e3, 2),
+           "torque_mean": r(tq["mean"], 0), "torque_amplitude": r(tq["amplitude"], 0),
+           "flange_fraction": r(sm["flange"]["fraction"], 3),
+           "flange_force_kN": r(sm["F_flange"]["mean"] / 1e3, 1),
+           "dy_mm": r(1e3 * sm["dy"]["mean"], 1)}
     return out
 
 

@@ -162,6 +162,32 @@ class DirectFRF:
             out.append(kc * (x[self.asm.dof_index(f"{ws}/u@{lab}")] - x[self.asm.dof_index(RAIL_UNDER[w])]))
         return np.array(out)
 
+    def _sleeper_passing(self):
+        """What both sleeper-passing estimates need (cached): the vertical track DOFs in the
+        assembly, the changes ``dM, dD, dK`` of each cushion from between to over the sleeper
+        (the matrices are affine in the weights of (2.2)), the static track deflection under
+        the wheel loads on the mean track, the sleeper frequency and the cushions' shifts."""
+        if getattr(self, "_sp", None) is None:
+            from ..track import DOF_NAMES, sleeper_phase_shift
+
+            tr, bogie = self.track, self.bogie
+            tm = TrackModel(tr, half_wheelbase=bogie.frame.half_wheelbase, v0=self.v0)
+            iv = tm.vertical_indices()
+            ix = np.ix_(iv, iv)
+            A0, A1, A2 = tm.assemble(0.0, 0.0), tm.assemble(1.0, 0.0), tm.assemble(0.0, 1.0)
+            names = [DOF_NAMES[i] for i in iv]
+            Q0 = float(bogie.static_wheel_load)
+            f0 = np.zeros(len(iv))
+            for w in RAIL_UNDER.values():
+                f0[names.index(w.split("/")[1])] += Q0
+            self._sp = {
+                "gi": np.array([self.asm.dof_index(f"track/{n}") for n in names]),
+                "dA": [[(A[i] - A0[i])[ix] for i in range(3)] for A in (A1, A2)],
+                "zs": np.linalg.solve(tm.mean_matrices()[2][ix], f0), "Q0": Q0,
+                "w0": 2 * math.pi * self.v0 / tr.sleeper_spacing,
+                "dts": sleeper_phase_shift(bogie.frame.half_wheelbase, tr.sleeper_spacing, self.v0)}
+        return self._sp
+
     def sleeper_line(self):
         """Linear estimate of the contact-force line at ``v0/l_s`` from the sleeper passing.
 
@@ -175,28 +201,11 @@ class DirectFRF:
         ndarray (4,)
             ``|Q_w| / Q_0`` per wheel.
         """
-        from ..track import DOF_NAMES, sleeper_phase_shift
-
-        tr, bogie = self.track, self.bogie
-        tm = TrackModel(tr, half_wheelbase=bogie.frame.half_wheelbase, v0=self.v0)
-        iv = tm.vertical_indices()
-        ix = np.ix_(iv, iv)
-        A0, A1, A2 = tm.assemble(0.0, 0.0), tm.assemble(1.0, 0.0), tm.assemble(0.0, 1.0)
-        _, _, Km = tm.mean_matrices()
-        names = [DOF_NAMES[i] for i in iv]
-        Q0 = float(bogie.static_wheel_load)
-        f0 = np.zeros(len(iv))
-        for w in RAIL_UNDER.values():
-            f0[names.index(w.split("/")[1])] += Q0
-        zs = np.linalg.solve(Km[ix], f0)
-        omega = 2 * math.pi * self.v0 / tr.sleeper_spacing
-        dts = sleeper_phase_shift(bogie.frame.half_wheelbase, tr.sleeper_spacing, self.v0)
+        sp = self._sleeper_passing()
         F = np.zeros(self.N, complex)
-        for A, dt in ((A1, dts[0]), (A2, dts[1])):
-            fl = -0.5 * ((A[2] - A0[2])[ix] @ zs) * np.exp(-1j * omega * dt)
-            for k, nme in enumerate(names):
-                F[self.asm.dof_index(f"track/{nme}")] += fl[k]
-        return np.abs(self._q_of(self._solve(omega, F))) / Q0
+        for (_, _, dK), dt in zip(sp["dA"], sp["dts"]):
+            F[sp["gi"]] += -0.5 * (dK @ sp["zs"]) * np.exp(-1j * sp["w0"] * dt)
+        return np.abs(self._q_of(self._solve(sp["w0"], F))) / sp["Q0"]
 
     def sleeper_harmonics(self, harmonics=2):
         """Steady periodic contact forces of the sleeper passing by harmonic balance.
@@ -224,28 +233,16 @@ class DirectFRF:
             Per harmonic ``k`` the amplitude of the line of ``Q_w / Q_0`` (``k = 0``: the
             change of the mean), wheels ws1 left, ws1 right, ws2 left, ws2 right.
         """
-        from ..track import DOF_NAMES, passing_weight, sleeper_phase_shift
+        from ..track import passing_weight
+
         if isinstance(harmonics, bool) or not isinstance(harmonics, (int, np.integer)) or not 1 <= harmonics <= 6:
             raise ParameterError("harmonics", harmonics, "an integer in 1..6")
         H = int(harmonics)
-        tr, bogie = self.track, self.bogie
-        tm = TrackModel(tr, half_wheelbase=bogie.frame.half_wheelbase, v0=self.v0)
-        iv = tm.vertical_indices()
-        ix = np.ix_(iv, iv)
-        A0, A1, A2 = tm.assemble(0.0, 0.0), tm.assemble(1.0, 0.0), tm.assemble(0.0, 1.0)
-        names = [DOF_NAMES[i] for i in iv]
-        gi = np.array([self.asm.dof_index(f"track/{n}") for n in names])
-        Q0 = float(bogie.static_wheel_load)
-        f0 = np.zeros(len(iv))
-        for w in RAIL_UNDER.values():
-            f0[names.index(w.split("/")[1])] += Q0
-        zs = np.linalg.solve(tm.mean_matrices()[2][ix], f0)
-        w0 = 2 * math.pi * self.v0 / tr.sleeper_spacing
-        dts = sleeper_phase_shift(bogie.frame.half_wheelbase, tr.sleeper_spacing, self.v0)
+        sp = self._sleeper_passing()
+        gi, dA, zs, w0, dts = sp["gi"], sp["dA"], sp["zs"], sp["w0"], sp["dts"]
         x = np.arange(64) / 64.0
         cm = np.fft.fft(passing_weight(x, 1.0, 1.0) - 0.5) / 64.0   # c_m e^{j m 2 pi x}
         coef = {m: cm[m % 64] for m in range(-2 * H, 2 * H + 1) if abs(cm[m % 64]) > 1e-12}
-        dA = [[(A[i] - A0[i])[ix] for i in range(3)] for A in (A1, A2)]
         ks = list(range(-H, H + 1))
         N, n = self.N, len(ks)
         S = np.zeros((n * N, n * N), complex)
@@ -266,7 +263,7 @@ class DirectFRF:
         out = np.empty((H + 1, 4))
         for k in range(H + 1):
             a = ks.index(k)
-            q = np.abs(self._q_of(Z[a * N:(a + 1) * N])) / Q0
+            q = np.abs(self._q_of(Z[a * N:(a + 1) * N])) / sp["Q0"]
             out[k] = q if k == 0 else 2.0 * q
         return out
 

@@ -145,7 +145,7 @@ def bending_members_stiffness(EI, rhoA, L, omega):
     member of a wheelset is needed at each trial frequency.
 
     A complex ``EI`` gives the harmonic solution of a viscoelastic member: the
-    Voigt model of (3.1)_1, ``EI (V + e dV/dt)``, is ``EI (1 + j omega e)``
+    Voigt model of (3.1)_1, ``EI (V'''' + e dV''''/dt)``, is ``EI (1 + j omega e)``
     at frequency omega.  The same formulas hold for complex arguments (principal
     fourth root, branch chosen on ``|lam|``); the result is then complex
     symmetric.
