@@ -570,7 +570,8 @@ def peak_modal_energies(freqs, alpha, f_peak, band=1.15):
     ------
     ParameterError
         Fewer than 8 samples in the band, or no resonance there (the fitted
-        ``omega_r^2``, modal constant or damping not positive).
+        ``omega_r^2``, modal constant or damping not positive, or the fitted
+        natural frequency not within a factor 2 of ``f_peak``).
     """
     from .._validation import ParameterError
 
@@ -594,10 +595,15 @@ def peak_modal_energies(freqs, alpha, f_peak, band=1.15):
     n0, n1, n2 = x[2] * scale**2, x[3] * scale, x[4]
     fit = (n0 + n1 * s + n2 * s**2) / (d0 + d1 * s + s**2)
     R = n0 - n2 * d0
-    if not (d0 > 0.0 and R > 0.0 and d1 >= 0.0):
-        # no damped resonance with a positive modal mass in the band: not an estimate
+    f_r = np.sqrt(max(d0, 0.0)) / (2 * np.pi)
+    if not (d0 > 0.0 and R > 0.0 and d1 >= 0.0 and 0.5 * f_peak <= f_r <= 2.0 * f_peak):
+        # no damped resonance with a positive modal mass near f_peak: not an estimate.  A
+        # receptance peak lies at f_r sqrt(1 - 2 zeta^2), so f_r is within a factor 2 of it for
+        # zeta <= 0.61; a free mass fits exactly with d0 = d1 = 0, whose round-off sign is the
+        # machine's (numpy 2.4 gives d0 > 0, f_r = 2e-5 Hz)
         raise ParameterError("alpha", f"fit omega_r^2 = {d0:.3g}, modal constant {R:.3g}, damping {d1:.3g}",
-                             f"a resonance near {f_peak:g} Hz (positive omega_r^2, modal constant and damping)")
+                             f"a resonance near {f_peak:g} Hz (positive omega_r^2, modal constant and damping, "
+                             "natural frequency within a factor 2)")
     M = 1.0 / R
     return {"f_hz": float(np.sqrt(d0) / (2 * np.pi)), "kinetic": float(0.5 * d0 * M),
             "potential": float(0.5 * d0 * M), "dissipation": float(0.5 * d0 * d1 * M),
