@@ -850,7 +850,7 @@ def tables(rep):
             okq = b1[0] <= q1 <= b1[1] and (q1 >= q2 if b2 is None else b2[0] <= q2 <= b2[1])
             t.append(f"| {n}, {s['v0_m_per_s']} m/s (sleeper {s['sleeper_hz']:.1f} Hz, unbalance "
                      f"{s['unbalance_hz']:.2f} Hz) | Q amplitude / static, ws1 / ws2 | {paper[n][0]} | "
-                     f"{q1:.3f} / {q2:.3f} | {ql[n]['total'][0]:.3f} / {ql[n]['total'][1]:.3f} | {_yn(okq)} |")
+                     f"{q1:.4f} / {q2:.4f} | {ql[n]['total'][0]:.3f} / {ql[n]['total'][1]:.3f} | {_yn(okq)} |")
             fl = s["Q_dominant_hz"]
             okl = all(abs(x - s["sleeper_hz"]) < 2.0 for x in fl)
             t.append(f"| | strongest line of Q | v₀/l_s | {fl[0]:.1f} / {fl[1]:.1f} Hz | sleeper line "

@@ -192,6 +192,24 @@ def test_torque_amplitudes():
         assert 0.7 * T <= d.unbalance_torque().max() <= 1.3 * T
 
 
+
+@pytest.mark.parametrize("name", ["soft", pytest.param("hard", marks=pytest.mark.xfail(
+    strict=True, raises=AssertionError, reason=_UNMET)), "very_hard"])
+def test_q_amplitudes_of_the_whole_model_simulation(name):
+    """Figs. 9-10 and the very hard case on the 0.6 s whole-model simulations (amplitude = half
+    peak-to-peak over 0.3-0.6 s, right wheels): each wheelset's Q amplitude / static in the
+    issue's band, v0/l_s the strongest line of Q and, soft, ws1 >= ws2 (Fig. 9)."""
+    s = ip.simulation_checks(BOGIE, {name: bt.presets.track(name)}, names=[name])[name]
+    assert s["success"]
+    q1, q2 = s["Q_ratio"]
+    (lo1, hi1), band2 = ip.Q_BANDS[name]
+    assert lo1 <= q1 <= hi1, (q1, q2)
+    if band2 is not None:
+        assert band2[0] <= q2 <= band2[1], (q1, q2)
+    if name == "soft":
+        assert q1 >= q2, (q1, q2)
+    assert all(abs(f - s["sleeper_hz"]) < 2.0 for f in s["Q_dominant_hz"]), s["Q_dominant_hz"]
+
 def _script():
     import importlib.util
     from pathlib import Path
@@ -313,7 +331,8 @@ def test_similar_above_joint_evidence_best_triple():
 
 def test_soft_order_cost_of_the_shipped_set():
     """``--evidence-soft-order``: its cost at the shipped soft track is that track's Fig. 9 simulation,
-    ``(q2 - q1) / q1`` (positive: ws2 above ws1), and a point whose peaks miss is not simulated."""
+    ``(q2 - q1) / q1`` (negative: ws1 above ws2, as Fig. 9 has it since the rail's roll is
+    identified to the rail in torsion), and a point whose peaks miss is not simulated."""
     import json
     from pathlib import Path
 
@@ -326,7 +345,7 @@ def test_soft_order_cost_of_the_shipped_set():
     s = ip.simulation_checks(BOGIE, {"soft": bt.presets.track("soft")}, names=["soft"])["soft"]
     q1, q2 = s["Q_ratio"]
     assert info["Q_ratio"] == pytest.approx([q1, q2], rel=1e-6)
-    assert c == pytest.approx((q2 - q1) / q1, rel=1e-4) and c > 0.0
+    assert c == pytest.approx((q2 - q1) / q1, rel=1e-4) and c < 0.0
     z2 = z.copy()
     z2[0] = np.log(ip.RANGES["m1"]["soft"][0])  # light sleeper mass: the 48 Hz peak moves up
     c2, info2 = mod.soft_order_cost(BOGIE, z2, held)

@@ -404,6 +404,13 @@ def _cmd_identify_track(args):
                     print(f"  coupling: k_cy={r['k_cy']:.3e} N/m, k_cl={r['k_cl']:.3e} N/m, "
                           f"k_ct={r['k_ct']:.3e} N*m/rad")
                     continue
+                if key == "roll":
+                    print("  roll (rail in torsion): point roll stiffness "
+                          + ", ".join(f"{p.replace('_', ' ')} {k:.4e}" for p, k in r["point_roll_stiffness"].items())
+                          + " N*m/rad; transfer ratio at "
+                          + f"{r['transfer_distance_m']:g} m "
+                          + ", ".join(f"{x:.4f}" for x in r["transfer_ratio"].values()))
+                    continue
                 ref = "/".join(f"{f:.1f}" for f in r["reference_resonances_hz"])
                 fn = "/".join(f"{f:.1f}" for f in r["natural_frequencies_hz"])
                 print(f"  {key:<28} reference {ref} Hz; cushion natural {fn} Hz; static "

@@ -555,7 +555,7 @@ def test_paper_straight_49_slip_within_30_percent():
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason="docs/simulation.md: mean 0.045 (spin part 0.040), max 0.068 "
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason="docs/simulation.md: mean 0.045 (spin part 0.040), max 0.062 "
                    "against the paper's 0.075 and 0.13")
 def test_paper_straight_75_slip_within_30_percent():
     res, m = _paper_run(75.6)
@@ -590,7 +590,7 @@ def test_paper_curve_static_torque_within_25_percent(v0, R, cant, torque):
 
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, raises=AssertionError, reason="docs/simulation.md: the outer wheels' slip peaks ~0.25 / ~0.45 "
-                   "are not reproduced (max 0.098 / 0.159, steady flange contact)")
+                   "are not reproduced (max 0.116 / 0.165, steady flange contact)")
 @pytest.mark.parametrize("v0,R,cant,peak", [(75.6, 4000.0, 0.06, 0.25), (49.2, 1800.0, 0.08, 0.45)])
 def test_paper_curve_outer_wheel_slip_peaks(v0, R, cant, peak):
     res, m = _paper_run(v0, R, cant)

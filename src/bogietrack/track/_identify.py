@@ -22,10 +22,11 @@ parameter is fitted):
 The reference support (ballast stiffness) is first tuned so that the mean of the
 over-sleeper and mid-span static stiffness of the reference equals the paper's
 static track stiffness.  The lateral cushion is fitted with the rail roll locked
-(the reference has no rail roll); its roll parameters ``m4, k4, d4`` are derived
-from the rail section and the pad (see :data:`TRACK_DATA`).  The couplings
-``k_cy, k_cl, k_ct`` are fitted to the reference transfer receptance at the
-wheelbase distance 2b.
+(the bending reference has no rail roll); its roll stiffness and damping ``k4, d4`` and
+the torsional coupling ``k_ct`` come from the rail in torsion on its roll supports
+(:func:`roll_parameters`, :func:`bogietrack.track.reference.torsion_receptance`), its
+roll inertia ``m4`` from the rail section.  The couplings ``k_cy, k_cl`` are fitted to
+the reference transfer receptance at the wheelbase distance 2b.
 
 Everything here is deterministic; ``bogietrack identify-track`` runs it and
 rewrites the track presets ``<name>_reference`` (the presets ``<name>`` carry the
@@ -35,6 +36,7 @@ set identified to the paper's forced response, :mod:`bogietrack.studies`).
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import numpy as np
 from scipy.optimize import least_squares, minimize_scalar
@@ -372,13 +374,26 @@ def fit_cushion_pair(rail, support, sleeper_spacing, direction, freqs=FIT_FREQS,
     return values, report
 
 
-def roll_parameters(rail, support, sleeper_spacing, foot_width=0.150):
-    """Rail-roll parameters m4, k4, d4 of the lateral cushion (not identified).
+#: Frequency (Hz) of the low-frequency limit of the roll damping in :func:`roll_parameters`.
+_F_DAMPING = 1e-3
 
-    ``m4 = rho I_lateral l_s`` (the part of the rail's polar inertia not carried
-    by the translating bodies at lever ``s0``); ``k4, d4`` = pad vertical
-    stiffness/damping times ``w^2/12`` (a pad of foot width ``w`` = 150 mm,
-    EN 13674-1 60E1) -- the rotational stiffness of a uniform elastic strip.
+
+def roll_parameters(rail, support, sleeper_spacing, half_wheelbase=1.25, foot_width=reference.FOOT_WIDTH):
+    """Rail-roll parameters of the lateral cushions and their torsional coupling ``k_ct``.
+
+    The reference for the roll is the rail in torsion on its roll supports
+    (:func:`bogietrack.track.reference.torsion_receptance`; the bending reference has no
+    roll).  Its static point roll stiffness ``K_p`` over a sleeper and at mid-span and its
+    static transfer ratio ``r_p`` = roll at ``2b`` / roll at the load give the two-cushion
+    model's values: for two cushions joined by ``k_ct``, a moment on one gives the ratio
+    ``k_ct / (k4 + k_ct)`` and the point stiffness ``k4 (k4 + 2 k_ct) / (k4 + k_ct)``.  With
+    the mean ratio ``r`` and the mean ``K``: ``k4 = K / (1 + r)``, ``k_ct = r k4 / (1 - r)``;
+    each position's ``k4`` then solves its own ``K_p``.  ``d4`` is the damping of the point
+    roll impedance in the low-frequency limit, ``Im(1/alpha(f)) / (2 pi f)`` at ``f`` = 1 mHz
+    (the rod's inertia changes it by O(f^2), 1e-12 there), without the rail's
+    hysteretic loss (the supports' dampers spread by the rail, as its stiffness).  ``m4 = rho
+    I_lateral l_s`` (the part of the rail's polar inertia not carried by the translating
+    bodies at lever ``s0``) is derived, not identified.
 
     Parameters
     ----------
@@ -386,24 +401,47 @@ def roll_parameters(rail, support, sleeper_spacing, foot_width=0.150):
     support : Support
     sleeper_spacing : float
         l_s (m).
+    half_wheelbase : float
+        b (m): the cushions are ``2b`` apart.
     foot_width : float
-        Rail foot (pad) width w (m).
+        Rail-foot (pad) width w (m) of the roll supports.
 
     Returns
     -------
     dict
-        ``{"m4", "k4", "d4"}``.
+        ``{"over_sleeper": {"m4", "k4", "d4"}, "between_sleepers": {...}, "k_ct": float,
+        "report": {...}}`` (the reference's point stiffnesses and transfer ratios).
     """
     rho = rail.mass_per_length / rail.area
-    return {"m4": rho * rail.I_lateral * sleeper_spacing,
-            "k4": support.pad_k_vertical * foot_width**2 / 12.0,
-            "d4": support.pad_d_vertical * foot_width**2 / 12.0}
+    pos = ("over_sleeper", "between_sleepers")
+    # no rail loss factor: a hysteretic loss is no damper at low frequency (Im / omega diverges)
+    point = {p: reference.torsion_receptance(rail, support, sleeper_spacing, [0.0, _F_DAMPING], position=p,
+                                             foot_width=foot_width, rail_loss_factor=0.0) for p in pos}
+    K = {p: 1.0 / point[p][0].real for p in pos}
+    r = {p: float((reference.torsion_receptance(rail, support, sleeper_spacing, [0.0], position=p,
+                                                transfer_distance=2 * half_wheelbase,
+                                                foot_width=foot_width)[0] / point[p][0]).real) for p in pos}
+    r_mean = 0.5 * (r[pos[0]] + r[pos[1]])
+    k4_mean = 0.5 * (K[pos[0]] + K[pos[1]]) / (1.0 + r_mean)
+    k_ct = r_mean * k4_mean / (1.0 - r_mean)
+    out = {"k_ct": float(k_ct)}
+    for p in pos:
+        # k4^2 + (2 k_ct - K) k4 - K k_ct = 0
+        bq = 2.0 * k_ct - K[p]
+        k4 = 0.5 * (-bq + math.sqrt(bq * bq + 4.0 * K[p] * k_ct))
+        out[p] = {"m4": rho * rail.I_lateral * sleeper_spacing, "k4": float(k4),
+                  "d4": float((1.0 / point[p][1]).imag / (2.0 * np.pi * _F_DAMPING))}
+    out["report"] = {"point_roll_stiffness": {p: float(K[p]) for p in pos},
+                     "transfer_ratio": r, "transfer_distance_m": 2.0 * half_wheelbase}
+    return out
 
 
 _ROLL_SRC = {
     "m4": "[DER] rho*I_lateral*l_s of 60E1 (identify.roll_parameters)",
-    "k4": "[DER] pad vertical stiffness * w^2/12, foot width w = 150 mm of 60E1 (identify.roll_parameters)",
-    "d4": "[DER] pad vertical damping * w^2/12 (identify.roll_parameters)",
+    "k4": "[ID] static point roll stiffness of the rail in torsion on its roll supports k_pad*w^2/12, w = 150 mm "
+          "(reference.torsion_receptance), less the coupling (identify.roll_parameters)",
+    "d4": "[ID] low-frequency damping of the same point roll impedance, supports d_pad*w^2/12 "
+          "(identify.roll_parameters)",
 }
 
 
@@ -483,16 +521,18 @@ def identify_track(name, half_wheelbase=1.25, freqs=FIT_FREQS, progress=None):
     rail = _rail()
     ls = 0.6
     support, sup_src = base_support(name, rail, ls)
-    roll = roll_parameters(rail, support, ls)
-    sets, report, src = {}, {}, {}
+    roll = roll_parameters(rail, support, ls, half_wheelbase)
+    sets, report, src = {}, {"roll": roll["report"]}, {}
     for direction in ("vertical", "lateral"):
         pair, rep_pair = fit_cushion_pair(rail, support, ls, direction, freqs,
-                                          roll=roll if direction == "lateral" else None)
+                                          roll=roll["over_sleeper"] if direction == "lateral" else None)
         report[f"{direction}_mean_static_stiffness"] = {
             "cushion": rep_pair["mean_static_stiffness"],
             "target": rep_pair["target_mean_static_stiffness"]}
         for position in ("over_sleeper", "between_sleepers"):
             vals, rep = pair[position], rep_pair[position]
+            if direction == "lateral":  # the fit holds the roll: each position's own roll values
+                vals = dict(vals, **roll[position])
             key = f"{direction}_{position}"
             sets[key] = (VerticalCushion if direction == "vertical" else LateralCushion)(**vals)
             report[key] = rep
@@ -503,13 +543,11 @@ def identify_track(name, half_wheelbase=1.25, freqs=FIT_FREQS, progress=None):
             f"{p.replace('_', ' ')} {rep_pair[p]['rms_log_magnitude_error']:.3f}"
             for p in ("over_sleeper", "between_sleepers")))
     cushion = Cushion(**sets)
-    rho = rail.mass_per_length / rail.area
-    k_ct = rail.G * rail.torsion_constant / (2 * half_wheelbase)
+    k_ct = roll["k_ct"]
     trk = Track(name=name, sleeper_spacing=ls, rail_spacing=1.5, s0=_S0[0],
                 friction_coefficient=d["friction_coefficient"][0],
                 nominal_static_stiffness=d["nominal_static_stiffness"][0], cushion=cushion,
                 coupling=Coupling(k_cy=0.0, k_cl=0.0, k_ct=k_ct), rail=rail, support=support)
-    del rho
     k_cy, rep_cy = fit_coupling(trk, rail, support, "vertical", half_wheelbase, freqs)
     trk = dataclasses.replace(trk, coupling=dataclasses.replace(trk.coupling, k_cy=k_cy))
     tell(f"{name}: vertical coupling", detail=f"k_cy = {k_cy:.3e} N/m")
@@ -525,7 +563,8 @@ def identify_track(name, half_wheelbase=1.25, freqs=FIT_FREQS, progress=None):
         "track.nominal_static_stiffness": d["nominal_static_stiffness"][1],
         "track.coupling.k_cy": f"[ID] fitted to the reference transfer receptance at 2b = {2 * half_wheelbase} m up to twice the in-phase resonance",
         "track.coupling.k_cl": f"[ID] fitted to the reference transfer receptance at 2b = {2 * half_wheelbase} m up to twice the in-phase resonance",
-        "track.coupling.k_ct": f"[DER] rail torsional stiffness G*J/(2b), 2b = {2 * half_wheelbase} m",
+        "track.coupling.k_ct": (f"[ID] static roll transfer ratio at 2b = {2 * half_wheelbase} m of the rail in "
+                                "torsion on its roll supports (reference.torsion_receptance, identify.roll_parameters)"),
     })
     for k, (_, s) in RAIL_UIC60.items():
         src[f"track.rail.{k}"] = s

@@ -54,6 +54,7 @@ __all__ = [
     "winkler_receptance", "winkler_static_stiffness",
     "pinned_pinned_frequency_timoshenko", "timoshenko_element_matrices",
     "beam_properties", "support_parameters", "DEFAULT_N_BAYS", "DEFAULT_ELEMENTS_PER_BAY",
+    "torsion_receptance", "roll_support", "FOOT_WIDTH",
 ]
 
 #: Default number of explicitly meshed bays for transfer receptances.
@@ -707,3 +708,128 @@ def resonances(rail, support, sleeper_spacing, *, direction="vertical",
         out["prominence"][pos] = [float(r[1]) for r in res]
         out["method"][pos] = [r[2] for r in res]
     return out
+
+
+# --------------------------------------------------------------------------- rail torsion
+#: Rail-foot width of 60E1 (m, EN 13674-1): the width of the pad that resists the rail's roll.
+FOOT_WIDTH = 0.150
+
+
+def roll_support(support, foot_width=FOOT_WIDTH):
+    """Roll stiffness and damping of one rail seat.
+
+    A uniform elastic pad of width ``w`` under the rail foot resists a roll ``theta`` with
+    the moment ``k_pad w^2/12 theta`` (the rotational stiffness of an elastic strip); its
+    damping likewise ``d_pad w^2/12``.
+
+    Parameters
+    ----------
+    support : Support
+        Pad data per rail seat (its vertical stiffness and damping).
+    foot_width : float
+        Pad (rail-foot) width ``w`` (m), in (0, 0.5].
+
+    Returns
+    -------
+    tuple of float
+        ``(k_r, d_r)`` in N m/rad and N m s/rad.
+    """
+    _check_support(support)
+    w = _check_number("foot_width", foot_width, low=0.0, low_open=True, high=0.5)
+    return support.pad_k_vertical * w**2 / 12.0, support.pad_d_vertical * w**2 / 12.0
+
+
+def _rod_ratio(kappa, y, L):
+    """``sin(kappa y) / sin(kappa L)`` (``y / L`` at ``kappa = 0``)."""
+    return (y * np.sinc(kappa * y / np.pi)) / (L * np.sinc(kappa * L / np.pi))
+
+
+def _rod_segment(GJ, kappa, L):
+    """Dynamic stiffness terms ``(c, s)`` of a St-Venant rod segment of length ``L``:
+    end moments ``[c -s; -s c] [theta_a, theta_b]``."""
+    s = GJ / (L * np.sinc(kappa * L / np.pi))
+    return s * np.cos(kappa * L), s
+
+
+def torsion_receptance(rail, support, sleeper_spacing, freqs, *, position="over_sleeper",
+                       transfer_distance=0.0, foot_width=FOOT_WIDTH, rail_loss_factor=RAIL_LOSS_FACTOR):
+    """Roll receptance of one rail in torsion on discrete roll supports (closed form).
+
+    The rail of the reference model twists here, which :func:`receptance` does not
+    describe: an infinite St-Venant rod (torsional stiffness ``G J``, no warping, no
+    deformation of the cross-section; polar mass moment ``rho (I_vertical + I_lateral)``
+    per metre about the centroid) on a roll spring-damper (:func:`roll_support`) at every
+    sleeper, with the rail's hysteretic loss factor on ``G J`` (not at ``f = 0``).  Between
+    the supports the rod's dynamic stiffness is exact; across the supports the response of
+    the periodic lattice is its decaying Floquet wave ``theta_{n+1} = mu theta_n``,
+    ``mu + 1/mu = (2 c + k_r)/s``, ``|mu| < 1``; the moment at the load point splits into
+    the two sides, each a rod segment ending at a sleeper that the rest of the track holds.
+    Exact for the model, without discretisation.
+
+    Parameters
+    ----------
+    rail : RailSection
+        Rail cross-section (``G``, ``torsion_constant``, ``mass_per_length``, ``area``,
+        ``I_vertical``, ``I_lateral``).
+    support : Support
+        Pad data per rail seat.
+    sleeper_spacing : float
+        Sleeper spacing ``l_s`` (m), in (0, 5].
+    freqs : array_like
+        Frequencies (Hz), >= 0.
+    position : {"over_sleeper", "between_sleepers"}
+        Point of the moment: above a sleeper or at mid-span.
+    transfer_distance : float, optional
+        Distance (m) along the rail from the moment to the response point (either sign, by
+        symmetry the same); 0 gives the point receptance.
+    foot_width : float, optional
+        Pad width for :func:`roll_support`.
+    rail_loss_factor : float, optional
+        Hysteretic loss factor of ``G J``, in [0, 1].
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex roll receptance (rad/(N m)) per frequency, ``exp(j w t)`` convention.
+
+    Raises
+    ------
+    ParameterError
+        For invalid input.
+    """
+    _check_rail(rail)
+    ls = _check_number("sleeper_spacing", sleeper_spacing, low=0.0, low_open=True, high=5.0)
+    _check_choice("position", position, _POSITIONS)
+    f = _check_freqs(freqs)
+    d = abs(float(_check_number("transfer_distance", transfer_distance, low=-50.0, high=50.0)))
+    eta = _check_number("rail_loss_factor", rail_loss_factor, low=0.0, high=1.0)
+    kr, dr = roll_support(support, foot_width)
+    omega = 2.0 * np.pi * f
+    GJ = rail.G * rail.torsion_constant * np.where(omega > 0.0, 1.0 + 1j * eta, 1.0)
+    rho_ip = rail.mass_per_length / rail.area * (rail.I_vertical + rail.I_lateral)
+    kappa = omega * np.sqrt(rho_ip / GJ)
+    ksup = kr + 1j * omega * dr
+    c, s = _rod_segment(GJ, kappa, ls)
+    q = (2.0 * c + ksup) / (2.0 * s)
+    root = np.sqrt(q * q - 1.0)
+    mu = np.where(np.abs(q - root) < 1.0, q - root, q + root)
+    S = ksup + c - s * mu                 # a sleeper held by its own support and the track beyond it
+    a = 0.0 if position == "over_sleeper" else 0.5 * ls
+    b = ls - a
+    cb, sb = _rod_segment(GJ, kappa, b)
+    K = cb - sb**2 / (cb + S)             # the side towards the next sleeper (b)
+    if a > 0.0:
+        ca, sa = _rod_segment(GJ, kappa, a)
+        K = K + ca - sa**2 / (ca + S)
+    else:
+        K = K + S
+    if d < b:                             # inside the loaded bay: between the load point and sleeper 1
+        theta1 = sb / (cb + S)
+        ratio = _rod_ratio(kappa, b - d, b) + theta1 * _rod_ratio(kappa, d, b)
+    else:
+        x = a + d
+        m = int(math.floor(x / ls + 1e-12))
+        xi = x - m * ls
+        theta_m = sb / (cb + S) * mu ** (m - 1)
+        ratio = theta_m * (_rod_ratio(kappa, ls - xi, ls) + mu * _rod_ratio(kappa, xi, ls))
+    return ratio / K
