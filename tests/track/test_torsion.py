@@ -76,6 +76,19 @@ def test_torsion_receptance_continuous_limit():
     assert a1 / a0 == pytest.approx(np.exp(-1.2 / lam), rel=1e-2)
 
 
+def test_torsion_receptance_undamped_limit():
+    """Without support damping and rail loss the rod radiates in its pass band: the result is
+    the limit of the damped one (the outgoing Floquet wave), not the incoming one."""
+    t = presets.track("soft_reference")
+    sup = dataclasses.replace(t.support, pad_d_vertical=0.0)
+    f = [0.0, 100.0, 400.0, 900.0]
+    for pos in ("over_sleeper", "between_sleepers"):
+        a = reference.torsion_receptance(t.rail, sup, 0.6, f, position=pos, rail_loss_factor=0.0)
+        b = reference.torsion_receptance(t.rail, sup, 0.6, f, position=pos, rail_loss_factor=1e-7)
+        np.testing.assert_allclose(a, b, rtol=1e-4)
+        assert np.all(a.imag <= 0.0)   # the load does work on the rod: displacement lags
+
+
 def test_torsion_receptance_refuses_bad_input():
     t = presets.track("soft_reference")
     for kw, name in (({"position": "middle"}, "position"), ({"foot_width": -0.1}, "foot_width"),

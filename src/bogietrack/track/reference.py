@@ -744,6 +744,12 @@ def _rod_ratio(kappa, y, L):
     return (y * np.sinc(kappa * y / np.pi)) / (L * np.sinc(kappa * L / np.pi))
 
 
+def _decaying_root(q):
+    """The root of ``mu + 1/mu = 2 q`` with ``|mu| <= 1``."""
+    root = np.sqrt(q * q - 1.0)
+    return np.where(np.abs(q - root) <= np.abs(q + root), q - root, q + root)
+
+
 def _rod_segment(GJ, kappa, L):
     """Dynamic stiffness terms ``(c, s)`` of a St-Venant rod segment of length ``L``:
     end moments ``[c -s; -s c] [theta_a, theta_b]``."""
@@ -811,8 +817,13 @@ def torsion_receptance(rail, support, sleeper_spacing, freqs, *, position="over_
     ksup = kr + 1j * omega * dr
     c, s = _rod_segment(GJ, kappa, ls)
     q = (2.0 * c + ksup) / (2.0 * s)
-    root = np.sqrt(q * q - 1.0)
-    mu = np.where(np.abs(q - root) < 1.0, q - root, q + root)
+    mu = _decaying_root(q)
+    # undamped and in a pass band both roots lie on the unit circle: take the outgoing wave,
+    # the limit of a vanishing support loss
+    on_circle = np.abs(np.abs(mu) - 1.0) < 1e-12
+    if np.any(on_circle):
+        mu_d = _decaying_root(q + 1e-9j * np.abs(2.0 * c + ksup) / (2.0 * s))
+        mu = np.where(on_circle & (np.abs(1.0 / mu - mu_d) < np.abs(mu - mu_d)), 1.0 / mu, mu)
     S = ksup + c - s * mu                 # a sleeper held by its own support and the track beyond it
     a = 0.0 if position == "over_sleeper" else 0.5 * ls
     b = ls - a
