@@ -145,3 +145,23 @@ def test_rail_torsion_decouples_the_cushions_far_more_than_gj_over_2b():
     assert gj_2b / (kr + gj_2b) > 0.19
     assert r["report"]["transfer_ratio"]["over_sleeper"] == pytest.approx(0.0192, abs=1e-4)
     assert r["k_ct"] / (k4 + r["k_ct"]) < 0.02
+
+
+@pytest.mark.parametrize("name", ["soft", "hard", "very_hard"])
+def test_cushion_roll_follows_the_rail_at_low_frequency(name):
+    """The identification is static (docs/reference.md §4, "Limits"): the assembled track
+    model's point roll receptance follows the rod's within 5 % up to 25 Hz; at 100 Hz the
+    cushion's roll resonance (the rail mass at the lever s0 of (2.1)) makes it larger."""
+    t = presets.track(name)
+    tm = TrackModel(t)
+    i = DOF_NAMES.index("y4L_1")
+    f = np.array([5.0, 25.0, 100.0])
+    for lam, pos in ((1.0, "over_sleeper"), (0.0, "between_sleepers")):
+        M, D, K = tm.assemble(lam, lam)
+        e = np.zeros(K.shape[0])
+        e[i] = 1.0
+        a = np.array([np.linalg.solve(K - (2 * np.pi * x) ** 2 * M + 2j * np.pi * x * D, e)[i] for x in f])
+        r = reference.torsion_receptance(t.rail, t.support, t.sleeper_spacing, f, position=pos)
+        ratio = np.abs(a) / np.abs(r)
+        np.testing.assert_allclose(ratio[:2], 1.0, atol=0.05)
+        assert ratio[2] > 1.3
