@@ -71,7 +71,7 @@ _CUSHION_M = ("[EST] lumped masses of the cushion model: the identified presets 
               "covers any track within two decades")
 _CUSHION_K = "[EST] cushion stiffnesses: the identified presets hold 2e8-3e9 N/m; 1e5-1e11 N/m"
 _CUSHION_D = "[EST] cushion dampings: the identified presets hold 0-4e5 N s/m; up to 1e8 N s/m"
-_ROLL = "[DER] rail roll inertia rho I l_s and pad roll stiffness k w^2/12 of 33-72 kg/m rails; two decades either side"
+_ROLL = "[DER] rail roll inertia rho I l_s and pad roll stiffness k w^2/12 of 33-72 kg/m rails (the rail in torsion holds 0.57-2.2 times it); two decades either side"
 _COUPLING = "[EST] coupling springs: the identified presets hold 5e5-1e7 N/m and 4e2-1.1e4 N m/rad; up to 1e10"
 _RAIL = ("[EST] around the 60E1 data of parameters.md (shared); EN 13674-1 rails 33-72 kg/m (A 4.3e-3-9.3e-3 m^2, I_y 3e-6-4e-5 m^4, I_z 5e-7-7e-6 m^4), "
          "crown radii 80-600 mm; widened")

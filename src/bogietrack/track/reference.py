@@ -834,13 +834,13 @@ def torsion_receptance(rail, support, sleeper_spacing, freqs, *, position="over_
         K = K + ca - sa**2 / (ca + S)
     else:
         K = K + S
+    theta1 = sb / (cb + S)                # roll of the next sleeper per unit roll at the load
     if d < b:                             # inside the loaded bay: between the load point and sleeper 1
-        theta1 = sb / (cb + S)
         ratio = _rod_ratio(kappa, b - d, b) + theta1 * _rod_ratio(kappa, d, b)
     else:
         x = a + d
         m = int(math.floor(x / ls + 1e-12))
         xi = x - m * ls
-        theta_m = sb / (cb + S) * mu ** (m - 1)
+        theta_m = theta1 * mu ** (m - 1)
         ratio = theta_m * (_rod_ratio(kappa, ls - xi, ls) + mu * _rod_ratio(kappa, xi, ls))
     return ratio / K
