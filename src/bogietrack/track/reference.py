@@ -9,7 +9,8 @@ sleepers, vertically and laterally.  Details and verification:
 Model: one infinite UIC60 rail as a Timoshenko beam (shear, rotary inertia) on
 a support at every sleeper: pad (spring + dashpot), rigid half-sleeper mass,
 ballast (spring + dashpot) to rigid ground; vertical and lateral uncoupled,
-same topology, own parameters; no rail roll/torsion.  A small hysteretic rail
+same topology, own parameters; no rail roll in the bending model (the rail's torsion
+on its roll supports is a separate closed-form model, :func:`torsion_receptance`).  A small hysteretic rail
 loss factor (``RAIL_LOSS_FACTOR``) keeps the pinned-pinned peak finite (the
 pinned-pinned mode has nodes at the sleepers: with an undamped rail the
 mid-span receptance of the infinite track is singular there).
